@@ -1,0 +1,7 @@
+# control_core: arithmetic only. Built for host and ARM; warnings are errors.
+add_library(wmm_core STATIC
+  src/controller.cpp
+)
+target_include_directories(wmm_core PUBLIC include)
+wmm_strict(wmm_core)
+target_compile_options(wmm_core PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti>)

@@ -1,0 +1,222 @@
+#pragma once
+// Signed fixed-point numbers as types: Fixed<F, Unit> stores value·2^F in an int32.
+//
+// Rules that keep the arithmetic honest:
+// - Exact operations (+, -, * and negation) widen into Wide<F>, an int64 accumulator, so a
+//   sum of products is rounded once. Nothing in Wide rounds; overflow of its int64 (only
+//   possible for absurd chains) sets a sticky flag instead of wrapping.
+// - narrow<R>(wide, sat) is the one place a value is rounded (to nearest, ties towards +inf)
+//   and the one place it can saturate; every saturation is counted in `sat`.
+// - Formats and units are part of the type: a Length and an Angle never add by accident;
+//   changing either is an explicit narrow/convert (format) or retag (unit).
+// - from() is consteval: doubles exist only at compile time (constants, test vectors).
+#include <compare>
+#include <cstdint>
+#include <type_traits>
+
+#include "wmm/fixed/units.hpp"
+
+namespace wmm::fx {
+
+// Counts saturations; the controller exposes its counter as an output flag.
+class Saturation {
+ public:
+  constexpr void note() { if (count_ != UINT32_MAX) ++count_; }
+  [[nodiscard]] constexpr std::uint32_t count() const { return count_; }
+  [[nodiscard]] constexpr bool any() const { return count_ != 0; }
+  constexpr void clear() { count_ = 0; }
+
+ private:
+  std::uint32_t count_ = 0;
+};
+
+template <int F>
+class Wide;
+
+namespace detail {
+// Not constexpr: reaching it during constant evaluation makes the program ill-formed.
+void value_out_of_range_for_fixed_format();
+}  // namespace detail
+
+template <int F, class U = unit::One>
+class Fixed {
+ public:
+  static_assert(F >= 0 && F <= 62, "fraction bits out of range");
+  static constexpr int kFrac = F;
+  using Unit = U;
+
+  constexpr Fixed() = default;
+  [[nodiscard]] static constexpr Fixed from_raw(std::int32_t raw) { return Fixed(raw); }
+
+  // Compile-time construction only: rounds to nearest, refuses values outside the format.
+  [[nodiscard]] static consteval Fixed from(double v) {
+    double scaled = v;
+    for (int i = 0; i < F; ++i) scaled *= 2.0;
+    scaled += (scaled >= 0.0) ? 0.5 : -0.5;
+    if (scaled >= 2147483648.0 || scaled < -2147483648.0) {
+      detail::value_out_of_range_for_fixed_format();
+    }
+    return Fixed(static_cast<std::int32_t>(scaled));
+  }
+
+  [[nodiscard]] static constexpr Fixed max() { return Fixed(INT32_MAX); }
+  [[nodiscard]] static constexpr Fixed min() { return Fixed(INT32_MIN); }
+  [[nodiscard]] static constexpr Fixed zero() { return Fixed(0); }
+  // The value one unit of the last place stands for, as Fixed::from(2^-F) would give.
+  [[nodiscard]] static constexpr Fixed lsb() { return Fixed(1); }
+
+  [[nodiscard]] constexpr std::int32_t raw() const { return raw_; }
+  [[nodiscard]] constexpr Wide<F> wide() const;
+
+  friend constexpr bool operator==(Fixed a, Fixed b) { return a.raw_ == b.raw_; }
+  friend constexpr auto operator<=>(Fixed a, Fixed b) { return a.raw_ <=> b.raw_; }
+
+ private:
+  constexpr explicit Fixed(std::int32_t raw) : raw_(raw) {}
+  std::int32_t raw_ = 0;
+};
+
+// Exact int64 intermediate with F fraction bits; see the rules at the top.
+template <int F>
+class Wide {
+ public:
+  static constexpr int kFrac = F;
+
+  constexpr Wide() = default;
+  [[nodiscard]] static constexpr Wide from_raw(std::int64_t raw, bool overflow = false) {
+    return Wide(raw, overflow);
+  }
+  [[nodiscard]] constexpr std::int64_t raw() const { return raw_; }
+  [[nodiscard]] constexpr bool overflow() const { return overflow_; }
+
+  // Same value with G fraction bits; going down rounds to nearest, going up is exact.
+  template <int G>
+  [[nodiscard]] constexpr Wide<G> align() const {
+    if constexpr (G >= F) {
+      constexpr int s = G - F;
+      static_assert(s < 63);
+      constexpr std::int64_t limit = INT64_MAX >> s;
+      const bool ovf = raw_ > limit || raw_ < -limit;
+      const std::int64_t r = ovf ? (raw_ < 0 ? INT64_MIN : INT64_MAX)
+                                 : static_cast<std::int64_t>(static_cast<std::uint64_t>(raw_) << s);
+      return Wide<G>::from_raw(r, overflow_ || ovf);
+    } else {
+      constexpr int s = F - G;
+      static_assert(s < 63);
+      constexpr std::int64_t half = std::int64_t{1} << (s - 1);
+      const bool ovf = raw_ > INT64_MAX - half;
+      const std::int64_t r = ovf ? (INT64_MAX >> s) : ((raw_ + half) >> s);
+      return Wide<G>::from_raw(r, overflow_ || ovf);
+    }
+  }
+
+  friend constexpr Wide operator+(Wide a, Wide b) {
+    std::int64_t r = 0;
+    const bool ovf = __builtin_add_overflow(a.raw_, b.raw_, &r);
+    return Wide(ovf ? (a.raw_ < 0 ? INT64_MIN : INT64_MAX) : r, a.overflow_ || b.overflow_ || ovf);
+  }
+  friend constexpr Wide operator-(Wide a, Wide b) {
+    std::int64_t r = 0;
+    const bool ovf = __builtin_sub_overflow(a.raw_, b.raw_, &r);
+    return Wide(ovf ? (a.raw_ < 0 ? INT64_MIN : INT64_MAX) : r, a.overflow_ || b.overflow_ || ovf);
+  }
+  friend constexpr Wide operator-(Wide a) { return Wide() - a; }
+  friend constexpr auto operator<=>(Wide a, Wide b) { return a.raw_ <=> b.raw_; }
+  friend constexpr bool operator==(Wide a, Wide b) { return a.raw_ == b.raw_; }
+
+ private:
+  constexpr Wide(std::int64_t raw, bool overflow) : raw_(raw), overflow_(overflow) {}
+  std::int64_t raw_ = 0;
+  bool overflow_ = false;
+};
+
+template <int F, class U>
+constexpr Wide<F> Fixed<F, U>::wide() const {
+  return Wide<F>::from_raw(raw_);
+}
+
+// --- exact operations -------------------------------------------------------------------
+
+template <int F, class U>
+constexpr Wide<F> operator+(Fixed<F, U> a, Fixed<F, U> b) {
+  return a.wide() + b.wide();
+}
+template <int F, class U>
+constexpr Wide<F> operator-(Fixed<F, U> a, Fixed<F, U> b) {
+  return a.wide() - b.wide();
+}
+template <int F, class U>
+constexpr Wide<F> operator-(Fixed<F, U> a) {
+  return -a.wide();
+}
+template <int F, class U>
+constexpr Wide<F> operator+(Wide<F> a, Fixed<F, U> b) {
+  return a + b.wide();
+}
+template <int F, class U>
+constexpr Wide<F> operator-(Wide<F> a, Fixed<F, U> b) {
+  return a - b.wide();
+}
+// The product of two int32 always fits an int64, so this is exact.
+template <int Fa, class Ua, int Fb, class Ub>
+constexpr Wide<Fa + Fb> operator*(Fixed<Fa, Ua> a, Fixed<Fb, Ub> b) {
+  return Wide<Fa + Fb>::from_raw(std::int64_t{a.raw()} * std::int64_t{b.raw()});
+}
+
+// --- rounding and saturation -------------------------------------------------------------
+
+// Rounds a Wide into the format of R; saturates (and counts it) when out of range.
+template <class R, int F>
+[[nodiscard]] constexpr R narrow(Wide<F> w, Saturation& sat) {
+  const Wide<R::kFrac> a = w.template align<R::kFrac>();
+  if (a.overflow() || a.raw() > INT32_MAX || a.raw() < INT32_MIN) {
+    sat.note();
+    return (a.raw() < 0) ? R::min() : R::max();
+  }
+  return R::from_raw(static_cast<std::int32_t>(a.raw()));
+}
+
+// Same unit, another format (and any unit, if the caller says so with retag below).
+template <class R, int F, class U>
+[[nodiscard]] constexpr R convert(Fixed<F, U> x, Saturation& sat) {
+  static_assert(std::is_same_v<typename R::Unit, U>, "convert keeps the unit; use retag to change it");
+  return narrow<R>(x.wide(), sat);
+}
+
+// Reinterprets a value as another unit with the same format (a deliberate change of meaning).
+template <class NewUnit, int F, class U>
+[[nodiscard]] constexpr Fixed<F, NewUnit> retag(Fixed<F, U> x) {
+  return Fixed<F, NewUnit>::from_raw(x.raw());
+}
+
+template <class R, int Fa, class Ua, int Fb, class Ub>
+[[nodiscard]] constexpr R mul(Fixed<Fa, Ua> a, Fixed<Fb, Ub> b, Saturation& sat) {
+  return narrow<R>(a * b, sat);
+}
+
+// Quotient a/b rounded to nearest in the format of R. Division by zero saturates (counted).
+// Needs R::kFrac - Fa + Fb in [0, 31] so that the shifted dividend fits an int64.
+template <class R, int Fa, class Ua, int Fb, class Ub>
+[[nodiscard]] constexpr R div(Fixed<Fa, Ua> a, Fixed<Fb, Ub> b, Saturation& sat) {
+  constexpr int s = R::kFrac - Fa + Fb;
+  static_assert(s >= 0 && s <= 31, "choose formats so that the dividend shift is 0..31");
+  if (b.raw() == 0) {
+    sat.note();
+    return a.raw() < 0 ? R::min() : R::max();
+  }
+  const std::int64_t n = std::int64_t{a.raw()} * (std::int64_t{1} << s);
+  const std::int64_t d = b.raw();
+  // Round half away from zero on the magnitudes, then restore the sign.
+  const std::uint64_t un = n < 0 ? ~static_cast<std::uint64_t>(n) + 1u : static_cast<std::uint64_t>(n);
+  const std::uint64_t ud = d < 0 ? ~static_cast<std::uint64_t>(d) + 1u : static_cast<std::uint64_t>(d);
+  const std::uint64_t q = (un + ud / 2u) / ud;
+  const bool negative = (n < 0) != (d < 0);
+  if (q > (negative ? std::uint64_t{1} << 31 : std::uint64_t{INT32_MAX})) {
+    sat.note();
+    return negative ? R::min() : R::max();
+  }
+  const std::int64_t sq = negative ? -static_cast<std::int64_t>(q) : static_cast<std::int64_t>(q);
+  return R::from_raw(static_cast<std::int32_t>(sq));
+}
+
+}  // namespace wmm::fx

@@ -1,0 +1,1 @@
+# Hardware abstraction: interfaces, board backend, QEMU-link backend, host fakes (issue 4).

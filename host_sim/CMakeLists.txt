@@ -1,0 +1,1 @@
+# Host simulator: plant, scenarios, reference controller, wmm-sim (issue 3).

@@ -1,0 +1,5 @@
+if(WMM_TARGET STREQUAL "host")
+  include(GoogleTest)
+else()
+  add_subdirectory(target)
+endif()
