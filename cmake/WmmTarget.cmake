@@ -33,3 +33,20 @@ function(wmm_add_qemu_test)
     COMMAND ${WMM_QEMU} ${WMM_QEMU_ARGS} -kernel $<TARGET_FILE:${Q_IMAGE}>)
   set_tests_properties(${Q_NAME} PROPERTIES TIMEOUT ${Q_TIMEOUT} LABELS qemu)
 endfunction()
+
+# wmm_add_identity_test(NAME n IMAGE target HOST_EXE name [HOST_ARGS ...])
+# The ARM image and the host program (built by the host preset, found in WMM_HOST_BUILD_DIR)
+# must print identical output. HOST_EXE is a path relative to WMM_HOST_BUILD_DIR.
+set(WMM_HOST_BUILD_DIR "${CMAKE_SOURCE_DIR}/build/host" CACHE PATH "host preset build folder")
+function(wmm_add_identity_test)
+  cmake_parse_arguments(I "" "NAME;IMAGE;HOST_EXE" "HOST_ARGS" ${ARGN})
+  string(REPLACE ";" "\\;" qemu_args "${WMM_QEMU_ARGS}")
+  string(REPLACE ";" "\\;" host_args "${I_HOST_ARGS}")
+  add_test(NAME ${I_NAME}
+    COMMAND ${CMAKE_COMMAND}
+      -DHOST_EXE=${WMM_HOST_BUILD_DIR}/${I_HOST_EXE} -DHOST_ARGS=${host_args}
+      -DQEMU=${WMM_QEMU} -DQEMU_ARGS=${qemu_args} -DIMAGE=$<TARGET_FILE:${I_IMAGE}>
+      -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/identity -DNAME=${I_NAME}
+      -P ${CMAKE_SOURCE_DIR}/cmake/CompareOutputs.cmake)
+  set_tests_properties(${I_NAME} PROPERTIES TIMEOUT 1200 LABELS "qemu;identity")
+endfunction()

@@ -1,0 +1,35 @@
+# cmake -P script: runs a host program and an ARM image under QEMU, and requires their
+# standard outputs to be identical byte for byte (the bit-identity tests).
+# Variables: HOST_EXE, QEMU, QEMU_ARGS (;-list), IMAGE, OUT_DIR, NAME, HOST_ARGS (;-list, optional).
+foreach(v HOST_EXE QEMU IMAGE OUT_DIR NAME)
+  if(NOT DEFINED ${v})
+    message(FATAL_ERROR "CompareOutputs: ${v} not set")
+  endif()
+endforeach()
+if(NOT EXISTS "${HOST_EXE}")
+  message(FATAL_ERROR "CompareOutputs: host program ${HOST_EXE} not found; build the host preset first")
+endif()
+file(MAKE_DIRECTORY "${OUT_DIR}")
+execute_process(COMMAND "${HOST_EXE}" ${HOST_ARGS}
+  OUTPUT_FILE "${OUT_DIR}/${NAME}.host.txt" RESULT_VARIABLE host_rc)
+execute_process(COMMAND "${QEMU}" ${QEMU_ARGS} -kernel "${IMAGE}"
+  OUTPUT_FILE "${OUT_DIR}/${NAME}.arm.txt" RESULT_VARIABLE arm_rc TIMEOUT 1200)
+if(NOT host_rc EQUAL 0 OR NOT arm_rc EQUAL 0)
+  message(FATAL_ERROR "CompareOutputs: host exit ${host_rc}, QEMU exit ${arm_rc}")
+endif()
+file(SHA256 "${OUT_DIR}/${NAME}.host.txt" host_hash)
+file(SHA256 "${OUT_DIR}/${NAME}.arm.txt" arm_hash)
+file(SIZE "${OUT_DIR}/${NAME}.host.txt" host_size)
+file(SIZE "${OUT_DIR}/${NAME}.arm.txt" arm_size)
+message(STATUS "host   ${host_hash} (${host_size} bytes)")
+message(STATUS "target ${arm_hash} (${arm_size} bytes)")
+if(host_size EQUAL 0)
+  message(FATAL_ERROR "CompareOutputs: empty output, nothing compared")
+endif()
+if(NOT host_hash STREQUAL arm_hash)
+  execute_process(COMMAND diff "${OUT_DIR}/${NAME}.host.txt" "${OUT_DIR}/${NAME}.arm.txt"
+    OUTPUT_VARIABLE d)
+  string(SUBSTRING "${d}" 0 2000 d)
+  message(FATAL_ERROR "CompareOutputs: outputs differ; first differences:\n${d}")
+endif()
+message(STATUS "bit-identical")

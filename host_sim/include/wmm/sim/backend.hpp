@@ -1,0 +1,49 @@
+#pragma once
+// The seam between the simulator and whatever computes the control tick: the double
+// reference, the fixed-point core in-process (SIL), or the firmware under QEMU (PIL).
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace wmm::sim {
+
+// What the controller receives at t_k (section 4 of the control-law spec), in SI units.
+struct TickInput {
+  std::uint32_t tick = 0;
+  std::array<double, 3> theta{};  // joint angles, rad
+  double e1 = 0, e2 = 0, e3 = 0;  // seam error (m, m, rad; e3 wrapped)
+  double v_R = 0, omega_R = 0;    // reference speed and turn rate
+};
+
+// Raw fixed-point words of a tick's outputs, for bit-for-bit comparison (SIL vs PIL, replay).
+struct RawOutputs {
+  std::array<std::int32_t, 3> theta_dot{};
+  std::int32_t v_P = 0, omega_P = 0, omega_rw = 0, omega_lw = 0;
+  std::int32_t e4 = 0, e5 = 0, e6 = 0;
+  std::array<std::int32_t, 3> links{};  // L̂ used this tick
+  std::int32_t a1 = 0, a2 = 0;
+  std::uint32_t flags = 0, saturations = 0;
+  friend bool operator==(const RawOutputs&, const RawOutputs&) = default;
+};
+
+// What the controller answers, in SI units; estimates are those the tick used (before update).
+struct TickOutput {
+  std::array<double, 3> theta_dot{};
+  double v_P = 0, omega_P = 0;
+  double omega_rw = 0, omega_lw = 0;
+  double e4 = 0, e5 = 0, e6 = 0;
+  std::array<double, 3> L_hat{};
+  double r_hat = 0, b_hat = 0;
+  std::uint32_t flags = 0;           // wmm::core::Flag bits (0 for the double reference)
+  std::optional<RawOutputs> raw;     // set by fixed-point backends
+};
+
+class ControllerBackend {
+ public:
+  virtual ~ControllerBackend() = default;
+  [[nodiscard]] virtual std::string name() const = 0;
+  virtual TickOutput step(const TickInput& in) = 0;
+};
+
+}  // namespace wmm::sim
