@@ -1,0 +1,179 @@
+// Integer kernels behind wmm/fixed/math.hpp. Every shift and width is chosen so that no
+// intermediate can overflow its type; the comments give the fixed-point format (Qn = n
+// fraction bits) and the bound that makes it fit.
+#include "wmm/fixed/math.hpp"
+
+namespace wmm::fx::detail {
+
+namespace {
+
+constexpr std::int64_t kPiQ29 = 1686629713;    // π·2^29
+constexpr std::int64_t kPiQ31 = 6746518852;    // π·2^31
+constexpr std::int64_t kPi2Q31 = 3373259426;   // π/2·2^31
+constexpr std::uint32_t kThirdQ32 = 0x55555555u;  // 1/3, rounded down
+
+constexpr std::uint64_t mul_u32(std::uint32_t a, std::uint32_t b) {
+  return std::uint64_t{a} * std::uint64_t{b};
+}
+
+// High 64 bits of the 128-bit product a·b, from 32-bit limbs (no __int128 on Cortex-M).
+constexpr std::uint64_t mul_hi_u64(std::uint64_t a, std::uint64_t b) {
+  const auto a_lo = static_cast<std::uint32_t>(a), a_hi = static_cast<std::uint32_t>(a >> 32);
+  const auto b_lo = static_cast<std::uint32_t>(b), b_hi = static_cast<std::uint32_t>(b >> 32);
+  const std::uint64_t p0 = mul_u32(a_lo, b_lo), p1 = mul_u32(a_lo, b_hi);
+  const std::uint64_t p2 = mul_u32(a_hi, b_lo), p3 = mul_u32(a_hi, b_hi);
+  const std::uint64_t mid = (p0 >> 32) + static_cast<std::uint32_t>(p1) + static_cast<std::uint32_t>(p2);
+  return p3 + (p1 >> 32) + (p2 >> 32) + (mid >> 32);
+}
+
+constexpr std::uint32_t magnitude(std::int32_t v) {
+  return v < 0 ? 0u - static_cast<std::uint32_t>(v) : static_cast<std::uint32_t>(v);
+}
+
+// Q62 → Q30, round to nearest (ties up).
+constexpr std::int32_t round_q62_to_q30(std::int64_t v) {
+  return static_cast<std::int32_t>((v + (std::int64_t{1} << 31)) >> 32);
+}
+
+}  // namespace
+
+SinCos sincos_turn(std::uint64_t turn) {
+  // Nearest of 1024 knots per turn; the remainder r is in [-2^29, 2^29) units of 2^-40 turn.
+  const std::uint64_t p40 = turn >> 24;
+  const std::uint64_t knot = (p40 + (std::uint64_t{1} << 29)) >> 30;  // 0..1024
+  const auto r = static_cast<std::int32_t>(static_cast<std::int64_t>(p40) -
+                                           static_cast<std::int64_t>(knot << 30));
+  // d = r·2π·2^-40 rad, Q39: |d| <= π/1024 < 2^31 in Q39.
+  const auto d = static_cast<std::int32_t>((std::int64_t{r} * kPiQ29 + (std::int64_t{1} << 28)) >> 29);
+  const bool d_negative = d < 0;
+  const std::uint32_t ad = magnitude(d);
+  const auto half_d2 = static_cast<std::uint32_t>(mul_u32(ad, ad) >> 32);     // d²/2, Q47
+  const auto half_d3 = static_cast<std::uint32_t>(mul_u32(ad, half_d2) >> 32);  // d³/2, Q54
+  const auto sixth_d3 = static_cast<std::uint32_t>(mul_u32(half_d3, kThirdQ32) >> 32);
+  const std::uint32_t sin_d = ad - ((sixth_d3 + (1u << 14)) >> 15);  // |d| - |d|³/6, Q39
+  // The d⁴/24 term of cos d is below 4e-12 and dropped.
+
+  const auto k = static_cast<std::uint32_t>(knot) & 1023u;
+  const std::uint32_t j = k & 255u;
+  const std::uint32_t sa = kSinQ31[j];          // sin of the knot within its quadrant, Q31
+  const std::uint32_t ca = kSinQ31[256u - j];   // cos of the same
+  // Angle addition, Q62: sin(a+d) = sa(1 - d²/2) + ca·sin d, cos(a+d) = ca(1 - d²/2) - sa·sin d.
+  const auto base_s = static_cast<std::int64_t>((std::uint64_t{sa} << 31) - (mul_u32(sa, half_d2) >> 16));
+  const auto base_c = static_cast<std::int64_t>((std::uint64_t{ca} << 31) - (mul_u32(ca, half_d2) >> 16));
+  const auto turn_s = static_cast<std::int64_t>(mul_u32(ca, sin_d) >> 8);
+  const auto turn_c = static_cast<std::int64_t>(mul_u32(sa, sin_d) >> 8);
+  const std::int64_t s0 = d_negative ? base_s - turn_s : base_s + turn_s;
+  const std::int64_t c0 = d_negative ? base_c + turn_c : base_c - turn_c;
+
+  std::int64_t s = s0, c = c0;
+  switch (k >> 8) {
+    case 0: break;
+    case 1: s = c0; c = -s0; break;
+    case 2: s = -s0; c = -c0; break;
+    default: s = -c0; c = s0; break;
+  }
+  return {Fixed<30, unit::One>::from_raw(round_q62_to_q30(s)),
+          Fixed<30, unit::One>::from_raw(round_q62_to_q30(c))};
+}
+
+std::uint64_t reciprocal_q64(std::uint32_t m) {
+  // With μ = m/2^32 in [1/2, 1): y0 ≈ 1/μ from the table (relative error < 2^-8.9), then
+  // two Newton steps y ← y + y(1 - μy), each squaring the relative error and staying below 1/μ.
+  const std::int64_t y0 = kRecipSeedQ15[(m >> 23) & 255u];                               // Q15
+  const std::int64_t e0 = (std::int64_t{1} << 47) - static_cast<std::int64_t>(mul_u32(m, static_cast<std::uint32_t>(y0)));  // Q47, |e0| < 2^39
+  const std::int64_t y1 = (y0 << 15) + ((y0 * e0) >> 32);                                 // Q30, < 2^31
+  const std::int64_t e1 = (std::int64_t{1} << 62) - static_cast<std::int64_t>(mul_u32(m, static_cast<std::uint32_t>(y1)));  // Q62, 0 <= e1 < 2^45
+  const auto e1_q40 = static_cast<std::int32_t>(e1 >> 22);
+  const std::int64_t y2 = (y1 << 2) + ((y1 * e1_q40) >> 38);                              // Q32
+  return static_cast<std::uint64_t>(y2);
+}
+
+std::int32_t reciprocal_raw(std::int32_t a, int k, Saturation& sat) {
+  if (a == 0) {
+    sat.note();
+    return INT32_MAX;
+  }
+  const bool negative = a < 0;
+  const std::uint32_t mag = magnitude(a);
+  const int s = __builtin_clz(mag);
+  // 2^k/mag = 2^(k+s)/m with m = mag·2^s in [2^31, 2^32): above 2^(k+s-32).
+  const std::uint64_t limit = negative ? std::uint64_t{1} << 31 : std::uint64_t{INT32_MAX};
+  if (k + s >= 63) {
+    sat.note();
+    return negative ? INT32_MIN : INT32_MAX;
+  }
+  const std::uint64_t y = reciprocal_q64(mag << s);  // ≈ 2^64/m, never above
+  const int shift = 64 - k - s;                       // >= 2
+  std::uint64_t q = shift >= 64 ? 0u : y >> shift;     // floor(2^k/mag) or one below
+  std::uint64_t rem = (std::uint64_t{1} << k) - q * mag;
+  while (rem >= mag) {  // at most twice (reciprocal_q64 is at most 2 below)
+    ++q;
+    rem -= mag;
+  }
+  if (2u * rem >= mag) ++q;
+  if (q > limit) {
+    sat.note();
+    return negative ? INT32_MIN : INT32_MAX;
+  }
+  return negative ? static_cast<std::int32_t>(-static_cast<std::int64_t>(q)) : static_cast<std::int32_t>(q);
+}
+
+std::int32_t atan2_q28(std::int32_t y, std::int32_t x) {
+  const std::uint32_t ay = magnitude(y), ax = magnitude(x);
+  if ((ay | ax) == 0u) return 0;
+  // First octant: t = min/max in [0, 1], via the reciprocal of the normalised max.
+  const bool swap = ay > ax;
+  const std::uint32_t mx = swap ? ay : ax, mn = swap ? ax : ay;
+  const int s = __builtin_clz(mx);
+  const std::uint32_t m = mx << s, n = mn << s;
+  const std::uint64_t v = reciprocal_q64(m) - (std::uint64_t{1} << 32);  // <= 2^32, n·v < 2^64
+  const std::uint64_t t = n + ((std::uint64_t{n} * v) >> 32);            // Q32, <= 2^32
+  // Nearest of 257 knots k/256 and a cubic Taylor step: |δ| <= 2^-9, remainder < 3e-12.
+  const auto knot = static_cast<std::uint32_t>((t + (1u << 23)) >> 24);
+  const auto delta = static_cast<std::int32_t>(static_cast<std::int64_t>(t) - (std::int64_t{knot} << 24));  // Q32
+  std::int32_t h = kAtanD3Q30[knot];
+  h = kAtanD2Q30[knot] + static_cast<std::int32_t>((std::int64_t{delta} * h) >> 32);
+  h = kAtanD1Q30[knot] + static_cast<std::int32_t>((std::int64_t{delta} * h) >> 32);
+  std::int64_t a = kAtanQ31[knot] + ((std::int64_t{delta} * h + (std::int64_t{1} << 30)) >> 31);  // Q31
+  if (swap) a = kPi2Q31 - a;
+  if (x < 0) a = kPiQ31 - a;
+  if (y < 0) a = -a;
+  return static_cast<std::int32_t>((a + 4) >> 3);  // Q28; ±π·2^31 rounds into (−π, π]
+}
+
+std::uint64_t isqrt_round(std::uint64_t n) {
+  // Digit by digit: two bits of n per step, exact.
+  std::uint64_t rest = n, root = 0, bit = std::uint64_t{1} << 62;
+  while (bit > rest) bit >>= 2;
+  while (bit != 0u) {
+    if (rest >= root + bit) {
+      rest -= root + bit;
+      root = (root >> 1) + bit;
+    } else {
+      root >>= 1;
+    }
+    bit >>= 2;
+  }
+  // rest = n - root²; n is nearer root+1 exactly when rest > root.
+  return rest > root ? root + 1 : root;
+}
+
+std::int32_t wrap_raw(std::int64_t a, int f, std::int64_t pi_f) {
+  // Turns n = round(a / (2π·2^f)) (possibly one off), then a - n·2π exactly in Q59, where
+  // the true remainder fits an int64 so wrapping uint64 arithmetic gives it exactly.
+  const bool negative = a < 0;
+  const std::uint64_t mag = negative ? 0u - static_cast<std::uint64_t>(a) : static_cast<std::uint64_t>(a);
+  const std::uint64_t turns = mul_hi_u64(mag, kInv2PiQ64);  // |a|/2π, f fraction bits
+  const std::uint64_t n_mag = f == 0 ? turns : (turns + (std::uint64_t{1} << (f - 1))) >> f;
+  const std::uint64_t n = negative ? 0u - n_mag : n_mag;
+  const int s = 59 - f;
+  auto rem = static_cast<std::int64_t>((static_cast<std::uint64_t>(a) << s) -
+                                       n * static_cast<std::uint64_t>(kTwoPiQ59));
+  while (rem > kPiQ59) rem -= kTwoPiQ59;
+  while (rem <= -kPiQ59) rem += kTwoPiQ59;
+  auto r = static_cast<std::int32_t>((rem + (std::int64_t{1} << (s - 1))) >> s);
+  if (r <= -pi_f) r = static_cast<std::int32_t>(pi_f);  // −π and π are one angle; keep π
+  return r;
+}
+
+}  // namespace wmm::fx::detail
