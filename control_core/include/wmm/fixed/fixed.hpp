@@ -53,7 +53,7 @@ class Fixed {
     double scaled = v;
     for (int i = 0; i < F; ++i) scaled *= 2.0;
     scaled += (scaled >= 0.0) ? 0.5 : -0.5;
-    if (scaled >= 2147483648.0 || scaled < -2147483648.0) {
+    if (scaled >= 2147483648.0 || scaled <= -2147483649.0) {
       detail::value_out_of_range_for_fixed_format();
     }
     return Fixed(static_cast<std::int32_t>(scaled));
@@ -95,18 +95,16 @@ class Wide {
     if constexpr (G >= F) {
       constexpr int s = G - F;
       static_assert(s < 63);
-      constexpr std::int64_t limit = INT64_MAX >> s;
-      const bool ovf = raw_ > limit || raw_ < -limit;
+      const bool ovf = raw_ > (INT64_MAX >> s) || raw_ < (INT64_MIN >> s);
       const std::int64_t r = ovf ? (raw_ < 0 ? INT64_MIN : INT64_MAX)
                                  : static_cast<std::int64_t>(static_cast<std::uint64_t>(raw_) << s);
       return Wide<G>::from_raw(r, overflow_ || ovf);
     } else {
       constexpr int s = F - G;
       static_assert(s < 63);
-      constexpr std::int64_t half = std::int64_t{1} << (s - 1);
-      const bool ovf = raw_ > INT64_MAX - half;
-      const std::int64_t r = ovf ? (INT64_MAX >> s) : ((raw_ + half) >> s);
-      return Wide<G>::from_raw(r, overflow_ || ovf);
+      // floor(raw / 2^s) plus the first dropped bit: round half up without an overflowing add.
+      const std::int64_t r = (raw_ >> s) + ((raw_ >> (s - 1)) & 1);
+      return Wide<G>::from_raw(r, overflow_);
     }
   }
 

@@ -1,0 +1,82 @@
+// sincos against <cmath> on the exact value of the quantised angle: every knot of the
+// 1024-per-turn table over the whole ±8 rad range of Q28, the points half-way between knots
+// (where the Taylor step is longest), ±1 lsb around both, the edges, and 2·10^6 random angles.
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <vector>
+
+#include "accuracy.hpp"
+#include "wmm/fixed/math.hpp"
+
+namespace wmm::fx::test {
+namespace {
+
+constexpr double kLimit = 1e-8;
+
+template <int F>
+std::vector<std::int32_t> knot_inputs() {
+  std::vector<std::int32_t> raws;
+  const double scale = std::ldexp(1.0, F);
+  const double range = std::fmin(std::ldexp(1.0, 31 - F), 4096.0);  // knots up to ±4096 rad
+  const double step = 2.0 * std::numbers::pi / 1024.0;
+  for (double half = 0.0; half <= 0.5; half += 0.5) {
+    for (long k = -static_cast<long>(range / step) - 1; k <= static_cast<long>(range / step) + 1; ++k) {
+      const double raw = std::nearbyint((static_cast<double>(k) + half) * step * scale);
+      for (double d = -1.0; d <= 1.0; d += 1.0) {
+        const double v = raw + d;
+        if (v >= -2147483648.0 && v <= 2147483647.0) raws.push_back(static_cast<std::int32_t>(v));
+      }
+    }
+  }
+  for (std::int32_t e : {INT32_MIN, INT32_MIN + 1, INT32_MAX, INT32_MAX - 1, 0, 1, -1, 2, -2}) raws.push_back(e);
+  for (double m : {0.5, 1.0, 1.5, 2.0, -0.5, -1.0, -1.5, -2.0}) {  // ±π/2, ±π, ±3π/2, ±2π
+    const double raw = std::nearbyint(m * std::numbers::pi * scale);
+    for (double d = -1.0; d <= 1.0; d += 1.0) {
+      if (std::fabs(raw + d) < 2147483647.0) raws.push_back(static_cast<std::int32_t>(raw + d));
+    }
+  }
+  return raws;
+}
+
+template <int F>
+void check_sincos(Worst& ws, Worst& wc, std::int32_t raw) {
+  const SinCos r = sincos(Fixed<F, unit::Radian>::from_raw(raw));
+  const double angle = std::ldexp(static_cast<double>(raw), -F);  // exact
+  ws.add(std::fabs(std::ldexp(r.sin.raw(), -30) - std::sin(angle)), raw);
+  wc.add(std::fabs(std::ldexp(r.cos.raw(), -30) - std::cos(angle)), raw);
+}
+
+template <int F>
+void run(const char* sin_name, const char* cos_name, int random_points) {
+  Worst ws, wc;
+  for (std::int32_t raw : knot_inputs<F>()) check_sincos<F>(ws, wc, raw);
+  Rng rng(0x5EED0000u + F);
+  for (int i = 0; i < random_points; ++i) check_sincos<F>(ws, wc, rng.i32());
+  for (int i = 0; i < random_points / 4; ++i) check_sincos<F>(ws, wc, rng.i32_any_scale());
+  ws.report_and_check(sin_name, kLimit);
+  wc.report_and_check(cos_name, kLimit);
+}
+
+TEST(SinCos, Q28KnotsEdgesAndRandom) { run<28>("sin_q28", "cos_q28", 2'000'000); }
+TEST(SinCos, Q30) { run<30>("sin_q30", "cos_q30", 300'000); }
+TEST(SinCos, Q32) { run<32>("sin_q32", "cos_q32", 300'000); }
+TEST(SinCos, Q16LargeAngles) { run<16>("sin_q16", "cos_q16", 300'000); }
+TEST(SinCos, Q0HugeAngles) { run<0>("sin_q0", "cos_q0", 300'000); }
+
+TEST(SinCos, ExactAtZeroAndSymmetric) {
+  const SinCos z = sincos(Fixed<28, unit::Radian>::zero());
+  EXPECT_EQ(z.sin.raw(), 0);
+  EXPECT_EQ(z.cos.raw(), 1 << 30);
+  // sin² + cos² = 1 within rounding for a sweep (a property, independent of <cmath>).
+  Rng rng(7);
+  for (int i = 0; i < 100'000; ++i) {
+    const SinCos r = sincos(Fixed<28, unit::Radian>::from_raw(rng.i32()));
+    const std::int64_t s = r.sin.raw(), c = r.cos.raw();
+    const std::int64_t norm = s * s + c * c - (std::int64_t{1} << 60);
+    ASSERT_LT(std::llabs(norm), std::int64_t{4} << 30) << "at sample " << i;
+  }
+}
+
+}  // namespace
+}  // namespace wmm::fx::test
