@@ -1,0 +1,187 @@
+// Instructions per call of the wmm/fixed functions, counted by TIM2 under QEMU -icount shift=0
+// (one timer count per instruction). Prints min / median / max over varied inputs, minus the
+// cost of an empty measurement. Speed figures are printed, never asserted.
+#include <cstdint>
+
+#include "semihosting.hpp"
+#include "wmm/fixed/math.hpp"
+
+namespace {
+
+using namespace wmm::fx;
+
+// STM32F405 TIM2; QEMU does not model RCC, so there is no clock to enable or wait for.
+volatile std::uint32_t& reg(std::uint32_t offset) {
+  return *reinterpret_cast<volatile std::uint32_t*>(0x40000000u + offset);
+}
+void timer_start() {
+  reg(0x00) = 0;            // CR1: stop
+  reg(0x28) = 0;            // PSC: count every clock
+  reg(0x2C) = 0xFFFFFFFFu;  // ARR: full 32-bit range
+  reg(0x14) = 1;            // EGR.UG: load PSC/ARR
+  reg(0x24) = 0;            // CNT
+  reg(0x00) = 1;            // CR1.CEN
+}
+std::uint32_t now() { return reg(0x24); }
+
+constexpr int kRuns = 301;
+
+struct Rng {  // splitmix64
+  std::uint64_t s;
+  std::uint64_t next() {
+    std::uint64_t z = (s += 0x9E3779B97F4A7C15u);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9u;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBu;
+    return z ^ (z >> 31);
+  }
+  std::int32_t i32() { return static_cast<std::int32_t>(static_cast<std::uint32_t>(next())); }
+  std::int32_t any_scale() { return i32() >> static_cast<int>(next() % 31u); }
+};
+
+// Keeps the compiler from moving work across the timer reads: `v` changes "after" t0, and the
+// results are "used" before t1.
+template <class T>
+inline void opaque(T& v) { asm volatile("" : "+r"(v) : : "memory"); }
+template <class T>
+inline void consume(const T& v) { asm volatile("" : : "r"(v) : "memory"); }
+
+std::uint32_t g_counts[kRuns];
+std::int32_t g_a[kRuns], g_b[kRuns];
+
+void sort(std::uint32_t* v, int n) {
+  for (int i = 1; i < n; ++i) {
+    const std::uint32_t x = v[i];
+    int j = i - 1;
+    while (j >= 0 && v[j] > x) { v[j + 1] = v[j]; --j; }
+    v[j + 1] = x;
+  }
+}
+
+void pad(const char* s, int width) {
+  int n = 0;
+  while (s[n] != '\0') ++n;
+  wmm::rt::semihost_puts(s);
+  for (; n < width; ++n) wmm::rt::semihost_puts(" ");
+}
+void pad_u32(std::uint32_t v, int width) {
+  int digits = 1;
+  for (std::uint32_t x = v; x >= 10u; x /= 10u) ++digits;
+  for (; digits < width; ++digits) wmm::rt::semihost_puts(" ");
+  wmm::rt::print_u32(v);
+}
+
+std::uint32_t g_overhead = 0;
+
+void report(const char* name) {
+  for (int i = 0; i < kRuns; ++i) g_counts[i] = g_counts[i] > g_overhead ? g_counts[i] - g_overhead : 0u;
+  sort(g_counts, kRuns);
+  pad(name, 34);
+  pad_u32(g_counts[0], 6);
+  pad_u32(g_counts[kRuns / 2], 8);
+  pad_u32(g_counts[kRuns - 1], 6);
+  wmm::rt::semihost_puts("\n");
+}
+
+// Measures f(a[i], b[i]) for every input pair.
+template <class Fn>
+void measure(Fn f) {
+  for (int i = 0; i < kRuns; ++i) {
+    std::int32_t a = g_a[i], b = g_b[i];
+    const std::uint32_t t0 = now();
+    opaque(a);
+    opaque(b);
+    f(a, b);
+    const std::uint32_t t1 = now();
+    g_counts[i] = t1 - t0;
+  }
+}
+
+}  // namespace
+
+int main() {
+  timer_start();
+  Rng rng{0xBE7C4u};
+#if defined(__ARM_ARCH_7EM__)
+  wmm::rt::semihost_puts("fixed bench, Cortex-M4 (instructions per call, TIM2 @ icount shift=0)\n");
+#else
+  wmm::rt::semihost_puts("fixed bench, Cortex-M3 (instructions per call, TIM2 @ icount shift=0)\n");
+#endif
+
+  // Cost of the measurement itself (two timer reads), subtracted from every figure.
+  measure([](std::int32_t, std::int32_t) {});
+  sort(g_counts, kRuns);
+  g_overhead = g_counts[0];
+  wmm::rt::semihost_puts("empty measurement: ");
+  wmm::rt::print_u32(g_overhead);
+  wmm::rt::semihost_puts(" (subtracted)\n");
+  pad("function", 34);
+  wmm::rt::semihost_puts("   min  median   max\n");
+
+  Saturation sat;
+  for (int i = 0; i < kRuns; ++i) g_a[i] = rng.i32();  // any angle in ±8 rad
+  measure([](std::int32_t a, std::int32_t) {
+    const SinCos r = sincos(Fixed<28, unit::Radian>::from_raw(a));
+    consume(r.sin);
+    consume(r.cos);
+  });
+  report("sincos (Q28 rad)");
+
+  for (int i = 0; i < kRuns; ++i) {
+    g_a[i] = rng.any_scale();
+    g_b[i] = rng.any_scale();
+  }
+  measure([](std::int32_t y, std::int32_t x) {
+    const auto r = atan2(Fixed<29, unit::Metre>::from_raw(y), Fixed<29, unit::Metre>::from_raw(x));
+    consume(r);
+  });
+  report("atan2 (Q29 m -> Q28 rad)");
+
+  for (int i = 0; i < kRuns; ++i) g_a[i] = rng.any_scale() & INT32_MAX;
+  measure([&sat](std::int32_t a, std::int32_t) {
+    const auto r = sqrt(Fixed<30>::from_raw(a), sat);
+    consume(r);
+  });
+  report("sqrt (Q30)");
+
+  // |x| in [1/128, 4) m, so that 1/x fits Q24 and the full Newton path runs.
+  for (int i = 0; i < kRuns; ++i) {
+    const auto mag = static_cast<std::int32_t>((rng.next() & 0x1FFFFFFFu) | 0x20000000u) >> (rng.next() % 7u);
+    g_a[i] = (rng.next() & 1u) != 0u ? -mag : mag;
+  }
+  measure([&sat](std::int32_t a, std::int32_t) {
+    const auto r = reciprocal<Fixed<24, unit::PerMetre>>(Fixed<29, unit::Metre>::from_raw(a), sat);
+    consume(r);
+  });
+  report("reciprocal (Q29 m -> Q24 1/m)");
+
+  for (int i = 0; i < kRuns; ++i) {
+    g_a[i] = rng.i32();
+    g_b[i] = rng.i32();
+  }
+  measure([](std::int32_t a, std::int32_t b) {
+    const auto r = wrap_angle(Fixed<28, unit::Radian>::from_raw(a) + Fixed<28, unit::Radian>::from_raw(b));
+    consume(r);
+  });
+  report("wrap_angle (sum of two Q28)");
+
+  for (int i = 0; i < kRuns; ++i) {
+    g_a[i] = rng.any_scale();
+    g_b[i] = rng.any_scale();
+    if (g_b[i] == 0) g_b[i] = 1;
+  }
+  measure([&sat](std::int32_t a, std::int32_t b) {
+    const auto r = div<Fixed<24>>(Fixed<29>::from_raw(a), Fixed<28>::from_raw(b), sat);
+    consume(r);
+  });
+  report("div (fixed.hpp, 64-bit division)");
+  measure([&sat](std::int32_t a, std::int32_t b) {
+    const auto r = mul<Fixed<24>>(Fixed<29>::from_raw(a), Fixed<28>::from_raw(b), sat);
+    consume(r);
+  });
+  report("mul (fixed.hpp)");
+
+  wmm::rt::semihost_puts("saturations seen: ");
+  wmm::rt::print_u32(sat.count());
+  wmm::rt::semihost_puts("\nbench done\n");
+  return 0;
+}
