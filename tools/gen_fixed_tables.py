@@ -51,6 +51,12 @@ def main():
     print(table("kAtanD3Q30", "std::int32_t", c3))
     print("\n// 1/m for m in [(256+i)/512, (257+i)/512), Q15: the reciprocal's Newton-Raphson seed.")
     print(table("kRecipSeedQ15", "std::uint16_t", seed, 8))
+    rsqrt = []
+    for i in range(64, 256):
+        lo, hi = i / 256, (i + 1) / 256
+        rsqrt.append(rnd((1 / math.sqrt(lo) + 1 / math.sqrt(hi)) / 2 * 2**15))
+    print("\n// 1/sqrt(x) for x in [i/256, (i+1)/256), i = 64..255, Q15: the square root's Newton seed.")
+    print(table("kRsqrtSeedQ15", "std::uint16_t", rsqrt, 8))
     print("\n}  // namespace wmm::fx::detail")
 
 

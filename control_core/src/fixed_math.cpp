@@ -142,20 +142,30 @@ std::int32_t atan2_q28(std::int32_t y, std::int32_t x) {
 }
 
 std::uint64_t isqrt_round(std::uint64_t n) {
-  // Digit by digit: two bits of n per step, exact.
-  std::uint64_t rest = n, root = 0, bit = std::uint64_t{1} << 62;
-  while (bit > rest) bit >>= 2;
-  while (bit != 0u) {
-    if (rest >= root + bit) {
-      rest -= root + bit;
-      root = (root >> 1) + bit;
-    } else {
-      root >>= 1;
-    }
-    bit >>= 2;
-  }
-  // rest = n - root²; n is nearer root+1 exactly when rest > root.
-  return rest > root ? root + 1 : root;
+  if (n == 0u) return 0u;
+  // Normalise to nn in [2^62, 2^64) by an even shift; its root is the root of n times 2^(z/2).
+  const int z = __builtin_clzll(n) & ~1;
+  const std::uint64_t nn = n << z;
+  const auto x = static_cast<std::uint32_t>(nn >> 32);  // nn/2^64 in [1/4, 1), Q32
+  // y ≈ 1/sqrt(x): table seed (error < 2^-8), two Newton steps y ← y(3 - x·y²)/2, Q30.
+  const std::uint32_t y0 = kRsqrtSeedQ15[(x >> 24) - 64u];  // <= 65281, so y0² < 2^32
+  const auto xy0 = static_cast<std::uint32_t>(mul_u32(x, y0 * y0) >> 32);        // x·y0², Q30
+  const auto y1 = static_cast<std::uint32_t>(mul_u32(y0, (3u << 30) - xy0) >> 16);  // Q30
+  const auto xy1 = static_cast<std::uint32_t>(mul_u32(x, y1) >> 32);             // x·y1, Q30
+  const auto xy1y1 = static_cast<std::uint32_t>(mul_u32(xy1, y1) >> 30);         // x·y1², Q30
+  const auto y2 = static_cast<std::uint32_t>(mul_u32(y1, (3u << 30) - xy1y1) >> 31);  // Q30
+  // Root of nn ≈ x·y·2^32, then one Newton step on the root itself with the exact residual
+  // (nn - r² is small, so the wrapping uint64 difference is exact): r += (nn - r²)·y/2^33.
+  std::uint64_t r = mul_u32(x, y2) >> 30;
+  const auto residual = static_cast<std::int64_t>(nn - r * r);
+  r = static_cast<std::uint64_t>(static_cast<std::int64_t>(r) + (((residual >> 8) * std::int64_t{y2}) >> 55));
+  r >>= z / 2;
+  // r is now floor(sqrt(n)) or next to it; settle it exactly (r <= 2^32 - 1 keeps r² in range).
+  if (r > 0xFFFFFFFFu) r = 0xFFFFFFFFu;
+  while (r * r > n) --r;
+  while (r < 0xFFFFFFFFu && (r + 1) * (r + 1) <= n) ++r;
+  // n - r² <= 2r; n is nearer r+1 exactly when n - r² > r.
+  return n - r * r > r ? r + 1 : r;
 }
 
 std::int32_t wrap_raw(std::int64_t a, int f, std::int64_t pi_f) {

@@ -27,6 +27,16 @@ std::uint64_t sqrt_reference(std::uint64_t n) {
   return rest > static_cast<i128>(lo) ? lo + 1 : lo;
 }
 
+// Same, for any uint64 (the root can be 2^32 after rounding).
+std::uint64_t sqrt_reference_any(std::uint64_t n) {
+  std::uint64_t lo = 0, hi = std::uint64_t{1} << 32;  // floor(sqrt) in [lo, hi)
+  while (hi - lo > 1) {
+    const std::uint64_t mid = lo + (hi - lo) / 2;
+    if (static_cast<i128>(mid) * mid <= n) lo = mid; else hi = mid;
+  }
+  return static_cast<i128>(n) - static_cast<i128>(lo) * lo > static_cast<i128>(lo) ? lo + 1 : lo;
+}
+
 template <int F>
 void check_sqrt(Worst& w, Worst& exact_mismatch, std::int32_t raw) {
   Saturation sat;
@@ -67,6 +77,24 @@ void run_sqrt(const char* name) {
   for (int i = 0; i < 1000; ++i) check_sqrt<F>(w, mismatch, rng.i32() | INT32_MIN);
   w.report_and_check(name, 0.5 + 1e-9);  // correctly rounded: half an lsb at most
   EXPECT_EQ(mismatch.error, 0.0) << name << " differs from the integer reference at raw " << mismatch.at1;
+}
+
+// The integer kernel on every kind of uint64, not only value·2^F: squares and the rounding
+// boundaries r² + r, r² + r + 1 across the range (up to the top, where r² + r + 1 wraps).
+TEST(Sqrt, KernelMatchesIntegerReference) {
+  std::uint64_t points = 0;
+  auto check = [&](std::uint64_t n) {
+    ++points;
+    ASSERT_EQ(detail::isqrt_round(n), sqrt_reference_any(n)) << "isqrt_round(" << n << ")";
+  };
+  for (std::uint64_t e : {std::uint64_t{0}, std::uint64_t{1}, std::uint64_t{2}, std::uint64_t{3}, UINT64_MAX,
+                          UINT64_MAX - 1, std::uint64_t{1} << 62, (std::uint64_t{1} << 62) - 1}) check(e);
+  for (std::uint64_t r = 1; r <= 0xFFFFFFFFu; r += 1 + r / 64) {
+    for (std::uint64_t n : {r * r - 1, r * r, r * r + 1, r * r + r, r * r + r + 1, r * r + 2 * r}) check(n);
+  }
+  Rng rng(0x1500u);
+  for (int i = 0; i < 1'000'000; ++i) check(rng.next() >> (rng.next() % 64));
+  std::printf("[ worst    ] isqrt_round: exact on all %llu points\n", static_cast<unsigned long long>(points));
 }
 
 TEST(Sqrt, Q30) { run_sqrt<30>("sqrt_q30_lsb"); }

@@ -21,6 +21,7 @@ extern const std::int32_t kAtanD1Q30[257];
 extern const std::int32_t kAtanD2Q30[257];
 extern const std::int32_t kAtanD3Q30[257];
 extern const std::uint16_t kRecipSeedQ15[256];
+extern const std::uint16_t kRsqrtSeedQ15[192];
 
 inline constexpr std::uint64_t kInv2PiQ64 = 2935890503282001226u;  // 2^64 / (2π)
 inline constexpr std::int64_t kPiQ59 = 1811004864519280711;        // π·2^59
