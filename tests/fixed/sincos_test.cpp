@@ -64,6 +64,37 @@ TEST(SinCos, Q32) { run<32>("sin_q32", "cos_q32", 300'000); }
 TEST(SinCos, Q16LargeAngles) { run<16>("sin_q16", "cos_q16", 300'000); }
 TEST(SinCos, Q0HugeAngles) { run<0>("sin_q0", "cos_q0", 300'000); }
 
+// The Wide overload: identical to the Fixed one on int32 values, accurate on sums beyond them.
+TEST(SinCos, WideAngles) {
+  Rng rng(0x3DE);
+  for (int i = 0; i < 200'000; ++i) {
+    const std::int32_t raw = rng.i32();
+    const SinCos a = sincos(Fixed<28, unit::Radian>::from_raw(raw));
+    const SinCos b = sincos(Wide<28>::from_raw(raw));
+    ASSERT_EQ(a.sin, b.sin) << raw;
+    ASSERT_EQ(a.cos, b.cos) << raw;
+    const SinCos c = sincos(Fixed<0, unit::Radian>::from_raw(raw));
+    const SinCos d = sincos(Wide<0>::from_raw(raw));
+    ASSERT_EQ(c.sin, d.sin) << raw;
+    ASSERT_EQ(c.cos, d.cos) << raw;
+  }
+  Worst ws, wc, ws_far, wc_far;  // |angle| below / above 4096 rad
+  for (int i = 0; i < 1'000'000; ++i) {
+    // Sums of three Q28 angles (±24 rad) and arbitrary int64 raws up to ±2^35 rad.
+    const std::int64_t raw = (i % 2 == 0) ? std::int64_t{rng.i32()} + rng.i32() + rng.i32()
+                                          : static_cast<std::int64_t>(rng.next()) >> (rng.next() % 64);
+    const SinCos r = sincos(Wide<28>::from_raw(raw));
+    const long double angle = std::ldexp(static_cast<long double>(raw), -28);  // exact
+    const bool far = raw >= (std::int64_t{1} << 40) || raw <= -(std::int64_t{1} << 40);
+    (far ? ws_far : ws).add(static_cast<double>(std::fabs(std::ldexp(static_cast<long double>(r.sin.raw()), -30) - std::sin(angle))), raw);
+    (far ? wc_far : wc).add(static_cast<double>(std::fabs(std::ldexp(static_cast<long double>(r.cos.raw()), -30) - std::cos(angle))), raw);
+  }
+  ws.report_and_check("sin_wide_q28_below_4096rad", kLimit);
+  wc.report_and_check("cos_wide_q28_below_4096rad", kLimit);
+  ws_far.report_and_check("sin_wide_q28_any_int64", kLimit);  // 1/(2π) to 2^-64 limits it here
+  wc_far.report_and_check("cos_wide_q28_any_int64", kLimit);
+}
+
 TEST(SinCos, ExactAtZeroAndSymmetric) {
   const SinCos z = sincos(Fixed<28, unit::Radian>::zero());
   EXPECT_EQ(z.sin.raw(), 0);

@@ -121,6 +121,14 @@ int main() {
     }
   }
   {
+    Digest ds(out, "sincos_wide_q28");
+    for (int i = 0; i < kPoints / 4; ++i) {
+      const std::int64_t a = (i % 2 == 0) ? std::int64_t{rng.i32()} + rng.i32() + rng.i32() : rng.i64_any_scale();
+      const SinCos r = sincos(Wide<28>::from_raw(a));
+      ds.add(a, (std::int64_t{r.sin.raw()} << 32) | static_cast<std::uint32_t>(r.cos.raw()));
+    }
+  }
+  {
     Digest d(out, "atan2");
     for (int i = 0; i < kPoints; ++i) {
       const std::int32_t y = (i % 3 == 0) ? rng.any_scale() : rng.i32(), x = (i % 5 == 0) ? rng.any_scale() : rng.i32();

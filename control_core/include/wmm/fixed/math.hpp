@@ -67,6 +67,24 @@ constexpr std::uint64_t turn_of(std::int32_t raw) {
   }
   return raw < 0 ? 0u - t : t;
 }
+// Same for an int64 raw (a Wide sum of angles), 0 <= F <= 62; equal to the int32 version
+// wherever both apply (both take bits F..F+63 of the exact product |raw|·2^64/(2π)).
+template <int F>
+constexpr std::uint64_t turn_of_wide(std::int64_t raw) {
+  static_assert(F >= 0 && F <= 62, "sincos supports 0..62 fraction bits");
+  const std::uint64_t mag = raw < 0 ? 0u - static_cast<std::uint64_t>(raw) : static_cast<std::uint64_t>(raw);
+  const auto m_lo = static_cast<std::uint32_t>(mag), m_hi = static_cast<std::uint32_t>(mag >> 32);
+  constexpr auto c_lo = static_cast<std::uint32_t>(kInv2PiQ64), c_hi = static_cast<std::uint32_t>(kInv2PiQ64 >> 32);
+  // 128-bit product from 32-bit limbs: lo = bits 0..63, hi = bits 64..127.
+  const std::uint64_t p0 = std::uint64_t{m_lo} * c_lo, p1 = std::uint64_t{m_lo} * c_hi;
+  const std::uint64_t p2 = std::uint64_t{m_hi} * c_lo, p3 = std::uint64_t{m_hi} * c_hi;
+  const std::uint64_t mid = (p0 >> 32) + static_cast<std::uint32_t>(p1) + static_cast<std::uint32_t>(p2);
+  const std::uint64_t lo = (mid << 32) | static_cast<std::uint32_t>(p0);
+  const std::uint64_t hi = p3 + (p1 >> 32) + (p2 >> 32) + (mid >> 32);
+  std::uint64_t t = lo;
+  if constexpr (F > 0) t = (lo >> F) | (hi << (64 - F));
+  return raw < 0 ? 0u - t : t;
+}
 }  // namespace detail
 
 // sin and cos of any angle of the format, reduced modulo 2π internally.
@@ -74,6 +92,12 @@ constexpr std::uint64_t turn_of(std::int32_t raw) {
 template <int F>
 [[nodiscard]] SinCos sincos(Fixed<F, unit::Radian> angle) {
   return detail::sincos_turn(detail::turn_of<F>(angle.raw()));
+}
+
+// sin and cos of a Wide angle (e.g. θ1 + θ2 + θ3 before any rounding), any int64 value.
+template <int F>
+[[nodiscard]] SinCos sincos(Wide<F> angle) {
+  return detail::sincos_turn(detail::turn_of_wide<F>(angle.raw()));
 }
 
 // Angle of (x, y) in (−π, π]; atan2(0, 0) = 0. Bound ≤ 1e-8 rad.
