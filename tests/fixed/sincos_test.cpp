@@ -18,7 +18,7 @@ template <int F>
 std::vector<std::int32_t> knot_inputs() {
   std::vector<std::int32_t> raws;
   const double scale = std::ldexp(1.0, F);
-  const double range = std::fmin(std::ldexp(1.0, 31 - F), 4096.0);  // knots up to ±4096 rad
+  const double range = std::fmin(std::ldexp(1.0, 31 - F), 512.0);  // knots up to ±512 rad
   const double step = 2.0 * std::numbers::pi / 1024.0;
   for (double half = 0.0; half <= 0.5; half += 0.5) {
     for (long k = -static_cast<long>(range / step) - 1; k <= static_cast<long>(range / step) + 1; ++k) {

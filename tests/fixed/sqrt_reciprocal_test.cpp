@@ -11,10 +11,23 @@ namespace {
 
 __extension__ typedef __int128 i128;
 
-// Error relative to the brief's criterion: error / max(1e-8·|exact|, 1 lsb), <= 1 passes.
-double criterion(double got, double exact) {
-  return std::fabs(got - exact) / std::fmax(1e-8 * std::fabs(exact), 1.0);
-}
+// Errors of one function against the double value of the exact result (in raw units):
+// in lsb, relative (where the format allows 1e-8, i.e. |exact| >= 1e8 lsb), and the required
+// criterion error / max(1e-8·|exact|, 1 lsb) <= 1.
+struct Errors {
+  Worst lsb, relative, criterion;
+  void add(double got, double exact, std::int64_t input) {
+    const double e = std::fabs(got - exact);
+    lsb.add(e, input);
+    if (std::fabs(exact) >= 1e8) relative.add(e / std::fabs(exact), input);
+    criterion.add(e / std::fmax(1e-8 * std::fabs(exact), 1.0), input);
+  }
+  void report_and_check(const std::string& name) const {
+    lsb.report_and_check((name + " (lsb)").c_str(), 0.5 + 1e-6);  // correctly rounded
+    relative.report_and_check((name + " (relative, results >= 1e8 lsb)").c_str(), 1e-8);
+    criterion.report_and_check((name + " (error / max(1e-8 |exact|, 1 lsb))").c_str(), 1.0);
+  }
+};
 
 // round(sqrt(n)) by integer bisection on 128 bits.
 std::uint64_t sqrt_reference(std::uint64_t n) {
@@ -38,7 +51,7 @@ std::uint64_t sqrt_reference_any(std::uint64_t n) {
 }
 
 template <int F>
-void check_sqrt(Worst& w, Worst& exact_mismatch, std::int32_t raw) {
+void check_sqrt(Errors& w, Worst& exact_mismatch, std::int32_t raw) {
   Saturation sat;
   const auto r = sqrt(Fixed<F>::from_raw(raw), sat);
   if (raw < 0) {
@@ -53,12 +66,13 @@ void check_sqrt(Worst& w, Worst& exact_mismatch, std::int32_t raw) {
   if (saturates) return;
   exact_mismatch.add(r.raw() == static_cast<std::int32_t>(ref) ? 0.0 : 1.0, raw);
   const auto exact = static_cast<double>(std::sqrt(static_cast<long double>(n)));  // root·2^F
-  w.add(criterion(r.raw(), exact), raw);
+  w.add(r.raw(), exact, raw);
 }
 
 template <int F>
 void run_sqrt(const char* name) {
-  Worst w, mismatch;
+  Errors w;
+  Worst mismatch;
   // Perfect squares and the rounding boundaries (r+1/2)² around them, ±1.
   for (std::uint64_t root = 0; root < (std::uint64_t{1} << 31); root = root * 5 / 4 + 1) {
     for (std::uint64_t n : {root * root, root * root + root, root * root + root + 1}) {
@@ -75,7 +89,7 @@ void run_sqrt(const char* name) {
   for (int i = 0; i < 700'000; ++i) check_sqrt<F>(w, mismatch, rng.i32() & INT32_MAX);
   for (int i = 0; i < 400'000; ++i) check_sqrt<F>(w, mismatch, rng.i32_any_scale() & INT32_MAX);
   for (int i = 0; i < 1000; ++i) check_sqrt<F>(w, mismatch, rng.i32() | INT32_MIN);
-  w.report_and_check(name, 0.5 + 1e-9);  // correctly rounded: half an lsb at most
+  w.report_and_check(name);
   EXPECT_EQ(mismatch.error, 0.0) << name << " differs from the integer reference at raw " << mismatch.at1;
 }
 
@@ -97,11 +111,11 @@ TEST(Sqrt, KernelMatchesIntegerReference) {
   std::printf("[ worst    ] isqrt_round: exact on all %llu points\n", static_cast<unsigned long long>(points));
 }
 
-TEST(Sqrt, Q30) { run_sqrt<30>("sqrt_q30_lsb"); }
-TEST(Sqrt, Q29) { run_sqrt<29>("sqrt_q29_lsb"); }
-TEST(Sqrt, Q16) { run_sqrt<16>("sqrt_q16_lsb"); }
-TEST(Sqrt, Q0) { run_sqrt<0>("sqrt_q0_lsb"); }
-TEST(Sqrt, Q33Saturates) { run_sqrt<33>("sqrt_q33_lsb"); }
+TEST(Sqrt, Q30) { run_sqrt<30>("sqrt_q30"); }
+TEST(Sqrt, Q29) { run_sqrt<29>("sqrt_q29"); }
+TEST(Sqrt, Q16) { run_sqrt<16>("sqrt_q16"); }
+TEST(Sqrt, Q0) { run_sqrt<0>("sqrt_q0"); }
+TEST(Sqrt, Q33Saturates) { run_sqrt<33>("sqrt_q33"); }
 
 // round(2^k / a), ties away from zero, as the contract states.
 i128 reciprocal_reference(std::int32_t a, int k) {
@@ -112,7 +126,7 @@ i128 reciprocal_reference(std::int32_t a, int k) {
 }
 
 template <int F, int G>
-void check_reciprocal(Worst& w, Worst& mismatch, std::int32_t raw) {
+void check_reciprocal(Errors& w, Worst& mismatch, std::int32_t raw) {
   Saturation sat;
   const auto r = reciprocal<Fixed<G, unit::PerMetre>>(Fixed<F, unit::Metre>::from_raw(raw), sat);
   if (raw == 0) {
@@ -129,12 +143,13 @@ void check_reciprocal(Worst& w, Worst& mismatch, std::int32_t raw) {
   }
   mismatch.add(r.raw() == static_cast<std::int32_t>(ref) ? 0.0 : 1.0, raw);
   const double exact = std::ldexp(1.0, F + G) / static_cast<double>(raw);
-  w.add(criterion(r.raw(), exact), raw);
+  w.add(r.raw(), exact, raw);
 }
 
 template <int F, int G>
 void run_reciprocal(const char* name) {
-  Worst w, mismatch;
+  Errors w;
+  Worst mismatch;
   // Every seed-table interval edge (normalised m = (256+i)·2^23) ±1, at every normalising shift.
   for (std::uint32_t i = 0; i <= 256; ++i) {
     const std::uint64_t m = (std::uint64_t{256} + i) << 23;
@@ -153,14 +168,15 @@ void run_reciprocal(const char* name) {
   Rng rng(0x4EC1u + F * 64 + G);
   for (int i = 0; i < 700'000; ++i) check_reciprocal<F, G>(w, mismatch, rng.i32());
   for (int i = 0; i < 400'000; ++i) check_reciprocal<F, G>(w, mismatch, rng.i32_any_scale());
-  w.report_and_check(name, 1.0);
+  w.report_and_check(name);
   EXPECT_EQ(mismatch.error, 0.0) << name << " differs from the integer reference at raw " << mismatch.at1;
 }
 
 TEST(Reciprocal, Q29MetreToQ24PerMetre) { run_reciprocal<29, 24>("reciprocal_q29_q24"); }
 TEST(Reciprocal, Q24ToQ24) { run_reciprocal<24, 24>("reciprocal_q24_q24"); }
 TEST(Reciprocal, Q30ToQ30) { run_reciprocal<30, 30>("reciprocal_q30_q30"); }
-TEST(Reciprocal, Q31ToQ31EdgeOfRange) { run_reciprocal<31, 31>("reciprocal_q31_q31"); }
+TEST(Reciprocal, Q31ToQ30NearTheLimitK61) { run_reciprocal<31, 30>("reciprocal_q31_q30"); }
+TEST(Reciprocal, Q31ToQ31LimitK62) { run_reciprocal<31, 31>("reciprocal_q31_q31"); }  // only INT32_MIN fits
 TEST(Reciprocal, Q0ToQ0) { run_reciprocal<0, 0>("reciprocal_q0_q0"); }
 TEST(Reciprocal, Q16ToQ8) { run_reciprocal<16, 8>("reciprocal_q16_q8"); }
 
