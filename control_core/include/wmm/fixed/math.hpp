@@ -2,7 +2,8 @@
 // Elementary functions on Fixed: integer-only (tables + short polynomials, Newton-Raphson),
 // deterministic, bit-identical on x86-64 and Cortex-M. No 64-bit division anywhere.
 // Accuracy figures below are the worst errors measured by tests/fixed against <cmath> double
-// on the exact value of the quantised input (docs/numerics.md has the method and speed).
+// on the exact value of the quantised input; instruction counts are from the TIM2 benchmark
+// under QEMU (tests/target/fixed_bench.cpp). docs/numerics.md has the method and commands.
 #include <cstdint>
 
 #include "wmm/fixed/fixed.hpp"
@@ -87,27 +88,38 @@ constexpr std::uint64_t turn_of_wide(std::int64_t raw) {
 }
 }  // namespace detail
 
-// sin and cos of any angle of the format, reduced modulo 2π internally.
-// Worst error (tests/fixed): see docs/numerics.md; bound ≤ 1e-8 absolute.
+// sin and cos of any angle of the format (0 <= F <= 32), reduced modulo 2π internally:
+// 1024-knot quarter-wave table (Q31) and a Taylor step of the angle addition, Q30 results.
+// Measured worst error (tests/fixed, 2.5e6 points for Q28 incl. every knot ±1 lsb and the
+// half-way points): 7.03e-10 absolute for F = 16..32, 1.04e-9 for F = 0 (±2^31 rad).
+// M3/M4: 85..96 instructions per call.
 template <int F>
 [[nodiscard]] SinCos sincos(Fixed<F, unit::Radian> angle) {
   return detail::sincos_turn(detail::turn_of<F>(angle.raw()));
 }
 
-// sin and cos of a Wide angle (e.g. θ1 + θ2 + θ3 before any rounding), any int64 value.
+// sin and cos of a Wide angle (e.g. θ1 + θ2 + θ3 before any rounding), any int64 value,
+// 0 <= F <= 62. Worst error: 7.03e-10 below 4096 rad; 6.3e-9 for int64 raws up to ±2^35 rad
+// at F = 28 (there the 64-bit 1/(2π) limits the reduction).
 template <int F>
 [[nodiscard]] SinCos sincos(Wide<F> angle) {
   return detail::sincos_turn(detail::turn_of_wide<F>(angle.raw()));
 }
 
-// Angle of (x, y) in (−π, π]; atan2(0, 0) = 0. Bound ≤ 1e-8 rad.
+// Angle of (x, y) in (−π, π] (raw in (−round(π·2^28), round(π·2^28)]); atan2(0, 0) = 0.
+// First octant by the reciprocal kernel, then a 257-knot atan table with a cubic Taylor step.
+// Measured worst error: 2.62e-9 rad (of which 1.86e-9 is the Q28 output rounding), 3e6 points.
+// M3/M4: 98..107 instructions per call.
 template <int F, class U>
 [[nodiscard]] Fixed<28, unit::Radian> atan2(Fixed<F, U> y, Fixed<F, U> x) {
   return Fixed<28, unit::Radian>::from_raw(detail::atan2_q28(y.raw(), x.raw()));
 }
 
-// Square root in the same format, correctly rounded; negative input gives 0 and is noted.
-// (The unit stays U: the caller retags, e.g. a squared length back to a length.)
+// Square root in the same format (0 <= F <= 33), correctly rounded: measured worst error
+// 0.5 lsb, 5.0e-9 relative (results >= 1e8 lsb); a result above the format saturates (noted).
+// Negative input gives 0 and is noted. The unit stays U: the caller retags it (e.g. m² → m).
+// Table seed + Newton steps for 1/sqrt, one Newton step on the root, exact integer settle.
+// M3/M4: 105 instructions median (16 for 0, 119 max).
 template <int F, class U>
 [[nodiscard]] Fixed<F, U> sqrt(Fixed<F, U> x, Saturation& sat) {
   static_assert(F >= 0 && F <= 33, "sqrt supports 0..33 fraction bits");
@@ -123,8 +135,11 @@ template <int F, class U>
   return Fixed<F, U>::from_raw(static_cast<std::int32_t>(r));
 }
 
-// 1/x in the format of R, correctly rounded (ties away from zero); zero or a result out of
-// R's range saturates and is noted. Table seed + two Newton-Raphson steps, no division.
+// 1/x in the format of R, correctly rounded (ties away from zero, as div): measured worst
+// error 0.5 lsb, 5.0e-9 relative (results >= 1e8 lsb). Zero (→ max) or a result out of R's
+// range saturates and is noted. Normalised 256-entry seed + two Newton-Raphson steps in
+// 32x32→64 multiplies, then an exact remainder correction; no division instruction or call.
+// M3/M4: 90..92 instructions per call (about 21 when it saturates early).
 template <class R, int F, class U>
 [[nodiscard]] R reciprocal(Fixed<F, U> x, Saturation& sat) {
   constexpr int k = F + R::kFrac;
@@ -132,7 +147,10 @@ template <class R, int F, class U>
   return R::from_raw(detail::reciprocal_raw(x.raw(), k, sat));
 }
 
-// Angle wrapped to (−π, π] (raw in (−round(π·2^F), round(π·2^F)]), rounded to nearest.
+// Angle wrapped to (−π, π] (raw in (−round(π·2^F), round(π·2^F)]), 0 <= F <= 29. Values
+// already in that range come back unchanged (12 instructions); others are reduced by an exact
+// multiple of 2π (π to 2^-59) and rounded: measured worst error 1.86e-9 (0.5 lsb of Q28)
+// below 2^22 rad, 4.2e-9 for any int64 raw. M3/M4: 113..117 instructions when reducing.
 template <int F>
 [[nodiscard]] Fixed<F, unit::Radian> wrap_angle(Wide<F> a) {
   static_assert(F >= 0 && F <= 29, "wrap_angle needs π·2^F to fit an int32");
