@@ -16,16 +16,6 @@ constexpr std::uint64_t mul_u32(std::uint32_t a, std::uint32_t b) {
   return std::uint64_t{a} * std::uint64_t{b};
 }
 
-// High 64 bits of the 128-bit product a·b, from 32-bit limbs (no __int128 on Cortex-M).
-constexpr std::uint64_t mul_hi_u64(std::uint64_t a, std::uint64_t b) {
-  const auto a_lo = static_cast<std::uint32_t>(a), a_hi = static_cast<std::uint32_t>(a >> 32);
-  const auto b_lo = static_cast<std::uint32_t>(b), b_hi = static_cast<std::uint32_t>(b >> 32);
-  const std::uint64_t p0 = mul_u32(a_lo, b_lo), p1 = mul_u32(a_lo, b_hi);
-  const std::uint64_t p2 = mul_u32(a_hi, b_lo), p3 = mul_u32(a_hi, b_hi);
-  const std::uint64_t mid = (p0 >> 32) + static_cast<std::uint32_t>(p1) + static_cast<std::uint32_t>(p2);
-  return p3 + (p1 >> 32) + (p2 >> 32) + (mid >> 32);
-}
-
 constexpr std::uint32_t magnitude(std::int32_t v) {
   return v < 0 ? 0u - static_cast<std::uint32_t>(v) : static_cast<std::uint32_t>(v);
 }
@@ -173,7 +163,7 @@ std::int32_t wrap_raw(std::int64_t a, int f, std::int64_t pi_f) {
   // the true remainder fits an int64 so wrapping uint64 arithmetic gives it exactly.
   const bool negative = a < 0;
   const std::uint64_t mag = negative ? 0u - static_cast<std::uint64_t>(a) : static_cast<std::uint64_t>(a);
-  const std::uint64_t turns = mul_hi_u64(mag, kInv2PiQ64);  // |a|/2π, f fraction bits
+  const std::uint64_t turns = mul_64x64(mag, kInv2PiQ64).hi;  // |a|/2π, f fraction bits
   const std::uint64_t n_mag = f == 0 ? turns : (turns + (std::uint64_t{1} << (f - 1))) >> f;
   const std::uint64_t n = negative ? 0u - n_mag : n_mag;
   const int s = 59 - f;

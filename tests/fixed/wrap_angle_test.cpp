@@ -23,6 +23,19 @@ void check(Worst& w, std::int64_t a) {
   w.add(static_cast<double>(std::fabs(diff)), a);
 }
 
+// The limb multiply behind wrap_angle and sincos(Wide), against the compiler's __int128.
+TEST(WrapAngle, Product128MatchesInt128) {
+  __extension__ typedef unsigned __int128 u128;
+  Rng rng(0x128u);
+  for (int i = 0; i < 300'000; ++i) {
+    const std::uint64_t a = rng.next() >> (rng.next() % 64), b = (i == 0) ? UINT64_MAX : rng.next();
+    const auto p = detail::mul_64x64(i == 1 ? UINT64_MAX : a, b);
+    const u128 ref = static_cast<u128>(i == 1 ? UINT64_MAX : a) * b;
+    ASSERT_EQ(p.hi, static_cast<std::uint64_t>(ref >> 64)) << a << " * " << b;
+    ASSERT_EQ(p.lo, static_cast<std::uint64_t>(ref)) << a << " * " << b;
+  }
+}
+
 TEST(WrapAngle, InRangeIsIdentity) {
   for (std::int32_t raw = -kPiQ28 + 1; raw <= kPiQ28; raw += 9973) {
     EXPECT_EQ(wrap_angle(Fixed<28, unit::Radian>::from_raw(raw)).raw(), raw);

@@ -34,6 +34,19 @@ consteval std::int64_t pi_raw(int f) {
   return (kPiQ59 + (std::int64_t{1} << (s - 1))) >> s;
 }
 
+// Full 128-bit product of two uint64 from 32-bit limbs (no __int128 on Cortex-M).
+struct Product128 {
+  std::uint64_t hi, lo;
+};
+constexpr Product128 mul_64x64(std::uint64_t a, std::uint64_t b) {
+  const auto a_lo = static_cast<std::uint32_t>(a), a_hi = static_cast<std::uint32_t>(a >> 32);
+  const auto b_lo = static_cast<std::uint32_t>(b), b_hi = static_cast<std::uint32_t>(b >> 32);
+  const std::uint64_t p0 = std::uint64_t{a_lo} * b_lo, p1 = std::uint64_t{a_lo} * b_hi;
+  const std::uint64_t p2 = std::uint64_t{a_hi} * b_lo, p3 = std::uint64_t{a_hi} * b_hi;
+  const std::uint64_t mid = (p0 >> 32) + static_cast<std::uint32_t>(p1) + static_cast<std::uint32_t>(p2);
+  return {p3 + (p1 >> 32) + (p2 >> 32) + (mid >> 32), (mid << 32) | static_cast<std::uint32_t>(p0)};
+}
+
 // sin and cos of an angle given as a fraction of a turn (2^64 = one turn), Q30.
 SinCos sincos_turn(std::uint64_t turn);
 // atan2 of two raw values of one format, Q28 radians in (−π, π].
@@ -74,16 +87,9 @@ template <int F>
 constexpr std::uint64_t turn_of_wide(std::int64_t raw) {
   static_assert(F >= 0 && F <= 62, "sincos supports 0..62 fraction bits");
   const std::uint64_t mag = raw < 0 ? 0u - static_cast<std::uint64_t>(raw) : static_cast<std::uint64_t>(raw);
-  const auto m_lo = static_cast<std::uint32_t>(mag), m_hi = static_cast<std::uint32_t>(mag >> 32);
-  constexpr auto c_lo = static_cast<std::uint32_t>(kInv2PiQ64), c_hi = static_cast<std::uint32_t>(kInv2PiQ64 >> 32);
-  // 128-bit product from 32-bit limbs: lo = bits 0..63, hi = bits 64..127.
-  const std::uint64_t p0 = std::uint64_t{m_lo} * c_lo, p1 = std::uint64_t{m_lo} * c_hi;
-  const std::uint64_t p2 = std::uint64_t{m_hi} * c_lo, p3 = std::uint64_t{m_hi} * c_hi;
-  const std::uint64_t mid = (p0 >> 32) + static_cast<std::uint32_t>(p1) + static_cast<std::uint32_t>(p2);
-  const std::uint64_t lo = (mid << 32) | static_cast<std::uint32_t>(p0);
-  const std::uint64_t hi = p3 + (p1 >> 32) + (p2 >> 32) + (mid >> 32);
-  std::uint64_t t = lo;
-  if constexpr (F > 0) t = (lo >> F) | (hi << (64 - F));
+  const Product128 p = mul_64x64(mag, kInv2PiQ64);
+  std::uint64_t t = p.lo;
+  if constexpr (F > 0) t = (p.lo >> F) | (p.hi << (64 - F));
   return raw < 0 ? 0u - t : t;
 }
 }  // namespace detail
