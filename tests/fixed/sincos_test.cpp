@@ -109,5 +109,14 @@ TEST(SinCos, ExactAtZeroAndSymmetric) {
   }
 }
 
+// Every one of the 2^32 Q28 angles (a few minutes; not part of CI): run with
+// fixed_tests --gtest_also_run_disabled_tests --gtest_filter='*Exhaustive*'
+TEST(SinCos, DISABLED_ExhaustiveQ28) {
+  Worst ws, wc;
+  for (std::int64_t raw = INT32_MIN; raw <= INT32_MAX; ++raw) check_sincos<28>(ws, wc, static_cast<std::int32_t>(raw));
+  ws.report_and_check("sin_q28_all_2^32", kLimit);
+  wc.report_and_check("cos_q28_all_2^32", kLimit);
+}
+
 }  // namespace
 }  // namespace wmm::fx::test

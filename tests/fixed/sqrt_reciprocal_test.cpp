@@ -200,5 +200,20 @@ TEST(Reciprocal, KernelBound) {
   EXPECT_LE(worst_below, 2u);
 }
 
+// All 2^31 m (about 20 s; not part of CI): run with
+// fixed_tests --gtest_also_run_disabled_tests --gtest_filter='*Exhaustive*'
+TEST(Reciprocal, DISABLED_ExhaustiveKernelBound) {
+  std::uint64_t worst_below = 0;
+  for (std::uint64_t m = 0x80000000u; m <= 0xFFFFFFFFu; ++m) {
+    const i128 exact = (static_cast<i128>(1) << 64) / static_cast<std::uint32_t>(m);
+    const i128 got = detail::reciprocal_q64(static_cast<std::uint32_t>(m));
+    ASSERT_LE(got, exact) << "above 2^64/m at m = " << m;
+    worst_below = std::max(worst_below, static_cast<std::uint64_t>(exact - got));
+  }
+  std::printf("[ worst    ] reciprocal_q64, all 2^31 m: below floor(2^64/m) by %llu\n",
+              static_cast<unsigned long long>(worst_below));
+  EXPECT_LE(worst_below, 2u);
+}
+
 }  // namespace
 }  // namespace wmm::fx::test

@@ -97,7 +97,8 @@ constexpr std::uint64_t turn_of_wide(std::int64_t raw) {
 // sin and cos of any angle of the format (0 <= F <= 32), reduced modulo 2π internally:
 // 1024-knot quarter-wave table (Q31) and a Taylor step of the angle addition, Q30 results.
 // Measured worst error (tests/fixed, 2.5e6 points for Q28 incl. every knot ±1 lsb and the
-// half-way points): 7.03e-10 absolute for F = 16..32, 1.04e-9 for F = 0 (±2^31 rad).
+// half-way points): 7.03e-10 absolute for F = 16..32, 1.04e-9 for F = 0 (±2^31 rad);
+// 7.06e-10 over all 2^32 Q28 angles (the disabled exhaustive test).
 // M3/M4: 85..96 instructions per call.
 template <int F>
 [[nodiscard]] SinCos sincos(Fixed<F, unit::Radian> angle) {
