@@ -114,6 +114,14 @@ int main() {
   wmm::rt::semihost_puts("empty measurement: ");
   wmm::rt::print_u32(g_overhead);
   wmm::rt::semihost_puts(" (subtracted)\n");
+  // Calibration: 100 NOPs must read as 100 counts, or the table is not in instructions.
+  measure([](std::int32_t, std::int32_t) { asm volatile(".rept 100\n\tnop\n\t.endr"); });
+  sort(g_counts, kRuns);
+  wmm::rt::semihost_puts("calibration, 100 nops: ");
+  wmm::rt::print_u32(g_counts[0] - g_overhead);
+  wmm::rt::semihost_puts(" .. ");
+  wmm::rt::print_u32(g_counts[kRuns - 1] - g_overhead);
+  wmm::rt::semihost_puts("\n");
   pad("function", 34);
   wmm::rt::semihost_puts("   min  median   max\n");
 
