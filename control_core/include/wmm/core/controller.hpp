@@ -1,89 +1,18 @@
 #pragma once
 // The control tick of shared/design/control-law.md section 4, in fixed point.
 // Plain structs in, plain structs out; nothing here knows about hardware, files or clocks.
-#include <array>
+// The data types (Config, Inputs, Outputs, Estimates, Flag) live in interface.hpp.
 #include <cstdint>
 
-#include "wmm/core/types.hpp"
+#include "wmm/core/interface.hpp"
+#include "wmm/core/laws.hpp"
+#include "wmm/core/pe_identifier.hpp"
 
 namespace wmm::core {
 
-enum class WheelLaw : std::uint8_t { paper = 0, pe = 1, frozen = 2 };
-
-// Parameters of the prediction-error identifier (section 4b).
-struct PeConfig {
-  TimeConstant tau = TimeConstant::from(0.5);
-  Speed v_n = Speed::from(0.0075);
-  Gain lambda = Gain::from(5.0);
-  Bound lo = Bound::from(0.7);
-  Bound hi = Bound::from(1.4);
-};
-
-// Robustness options; all off by default so that the paper law is computed exactly.
-struct Robustness {
-  bool project_links = false;  // clip L̂ into [link_min, link_max]
-  Length link_min = Length::from(0.05);
-  Length link_max = Length::from(1.0);
-  bool singularity_guard = false;  // below sin_theta2_min, damp the Ĵ⁻¹ solve (see controller.cpp)
-  Unit sin_theta2_min = Unit::from(0.05);
-  bool limit_joint_rates = false;  // clamp each θ̇_d to ±joint_rate_max
-  Rate joint_rate_max = Rate::from(2.0);
-  bool limit_wheel_rates = false;  // clamp ω_rw, ω_lw to ±wheel_rate_max
-  WheelRate wheel_rate_max = WheelRate::from(60.0);
-};
-
-struct Estimates {
-  std::array<Length, 3> links{};  // L̂1..L̂3
-  InvLength a1{};                 // â1 = 1/r̂
-  Ratio a2{};                     // â2 = b̂/r̂
-};
-
-struct Config {
-  Period period = Period::from(0.01);
-  std::array<Gain, 4> k14{};  // k1, k2, k3, k4
-  CurvatureGain k5{};
-  AngleGain k6{};
-  std::array<Gamma, 3> gamma{};
-  std::array<GammaP, 2> gamma_p{};
-  WheelLaw wheel_law = WheelLaw::paper;
-  PeConfig pe{};
-  Robustness robustness{};
-  Estimates initial{};
-};
-
-// One tick's inputs, sampled at t_k.
-struct Inputs {
-  std::array<Angle, 3> theta{};  // joint angles, any value in ±8 rad
-  SeamError e1{}, e2{};          // seam error in the torch frame
-  Angle e3{};                    // heading error, wrapped to (−π, π]
-  Speed v_R{};                   // reference speed
-  Rate omega_R{};                // reference turn rate v_R·κ
-};
-
-// Bits of Outputs::flags.
-enum Flag : std::uint32_t {
-  kFlagSaturated = 1u << 0,         // some intermediate saturated this tick (see saturations)
-  kFlagSingularityGuard = 1u << 1,  // |sin θ2| below the threshold; the solve was damped
-  kFlagLinkProjected = 1u << 2,     // an L̂ was clipped into its bounds
-  kFlagWheelProjected = 1u << 3,    // the pe identifier clipped ρ̂ or κ̂
-  kFlagJointRateLimited = 1u << 4,
-  kFlagWheelRateLimited = 1u << 5,
-  kFlagPeSkipped = 1u << 6,         // pe update skipped (reference changed, or first tick)
-};
-
-struct Outputs {
-  std::array<Rate, 3> theta_dot{};  // joint rate set-points θ̇_d
-  Speed v_P{};                      // v_Pd
-  Rate omega_P{};                   // ω_Pd
-  WheelRate omega_rw{}, omega_lw{};
-  Length e4{}, e5{};                // configuration errors of this tick
-  Angle e6{};
-  Estimates used{};                 // the estimates this tick used (before its update)
-  std::uint32_t flags = 0;
-  std::uint32_t saturations = 0;    // saturation events this tick
-};
-
 // The adaptive controller: fixed-size state, no heap; step() is one control tick.
+// An invalid Config (see validate()) makes step() return zero set-points flagged
+// kFlagConfigInvalid; config_error() says which field.
 class Controller {
  public:
   explicit Controller(const Config& config);
@@ -91,10 +20,19 @@ class Controller {
   Outputs step(const Inputs& inputs);  // outputs of this tick, then the adaptation update
   [[nodiscard]] const Estimates& estimates() const;
   [[nodiscard]] const Config& config() const;
+  [[nodiscard]] ConfigError config_error() const { return config_error_; }
+  // Ticks on which the pe projection clipped ρ̂ or κ̂ since reset().
+  [[nodiscard]] std::uint32_t pe_projections() const { return pe_.projections(); }
+  // α = 1 − exp(−λT) of the pe filter as computed at construction.
+  [[nodiscard]] FilterGain pe_filter_gain() const { return pe_.alpha(); }
 
  private:
-  // State of the core (the estimates, the pe identifier's memory, derived constants).
-  // Owned by control_core/src; keep it a plain fixed-size aggregate.
+  Config config_;
+  ConfigError config_error_ = ConfigError::kOk;
+  DerivedGains gains_{};
+  std::uint32_t construction_saturations_ = 0;  // deriving constants saturated (reported on every tick)
+  Estimates estimates_{};
+  PeIdentifier pe_{};
 };
 
 }  // namespace wmm::core

@@ -1,0 +1,83 @@
+// Joint trigonometry, configuration error (eqs. 30, 31) and the closed-form Ĵ⁻¹ (eq. 13).
+#include "wide_sum.hpp"
+#include "wmm/core/laws.hpp"
+
+namespace wmm::core {
+
+using detail::negated;
+using detail::up;
+
+namespace {
+constexpr Angle kHalfPi = Angle::from(1.5707963267948966);
+constexpr Trig kSinQuarterPi = Trig::from(0.70710678118654752);  // sin(π/4) = sin(3π/4)
+}  // namespace
+
+JointTrig joint_trig(const std::array<Angle, 3>& theta) {
+  JointTrig t;
+  t.t1 = fx::sincos(theta[0]);
+  t.t2 = fx::sincos(theta[1]);
+  t.t3 = fx::sincos(theta[2]);
+  t.t12 = fx::sincos(fx::wrap_angle(theta[0] + theta[1]));
+  t.t23 = fx::sincos(fx::wrap_angle(theta[1] + theta[2]));
+  t.e6_angle = fx::wrap_angle(theta[0] + theta[1] + theta[2] - kHalfPi);
+  t.e6 = fx::sincos(t.e6_angle);
+  // θ1+θ2+θ3 = e6 + π/2 (mod 2π): one sincos serves both.
+  t.t123.sin = t.e6.cos;
+  t.t123.cos = negated(t.e6.sin);
+  return t;
+}
+
+Configuration configuration_error(const JointTrig& trig, const std::array<Length, 3>& L, Saturation& sat) {
+  // Sums of Length·Trig products at Q59 (±16 m), each rounded once.
+  const fx::Wide<59> x = L[0] * trig.t1.cos + L[1] * trig.t12.cos + L[2] * trig.t123.cos;
+  const fx::Wide<59> y = L[0] * trig.t1.sin + L[1] * trig.t12.sin + L[2] * trig.t123.sin;
+  const fx::Wide<59> d = L[0] * kSinQuarterPi + L[1] * kSinQuarterPi + up<59>(L[2]);
+  Configuration c;
+  c.x_hat = fx::narrow<Length>(x, sat);
+  c.y_hat = fx::narrow<Length>(y, sat);
+  c.D_hat = fx::narrow<Length>(d, sat);
+  c.e4 = c.x_hat;
+  c.e5 = fx::narrow<Length>(y - d, sat);
+  c.e6 = trig.e6_angle;
+  return c;
+}
+
+JacobianInverse jacobian_inverse(const JointTrig& trig, const std::array<Length, 3>& L, const Robustness& rob,
+                                 Saturation& sat) {
+  JacobianInverse j;
+  Trig s2 = trig.t2.sin;
+  if (rob.singularity_guard && s2 < rob.sin_theta2_min && negated(s2) < rob.sin_theta2_min) {
+    s2 = (s2 >= Trig::zero()) ? rob.sin_theta2_min : negated(rob.sin_theta2_min);
+    j.guarded = true;
+  }
+  const InvSin rs = fx::reciprocal<InvSin>(s2, sat);
+  const InvLength26 r1 = fx::reciprocal<InvLength26>(L[0], sat);
+  const InvLength26 r2 = fx::reciprocal<InvLength26>(L[1], sat);
+
+  // Row 1: (1/(L̂1 sin θ2))·[c12, s12, L̂3 s3].
+  const JinvEntry g1 = fx::narrow<JinvEntry>(rs * r1, sat);
+  j.xy[0][0] = fx::narrow<JinvEntry>(g1 * trig.t12.cos, sat);
+  j.xy[0][1] = fx::narrow<JinvEntry>(g1 * trig.t12.sin, sat);
+  const Length l3s3 = fx::narrow<Length>(L[2] * trig.t3.sin, sat);
+  j.phi[0] = fx::narrow<JinvAngle>(g1 * l3s3, sat);
+
+  // Row 2: −(1/sin θ2)·[c1/L̂2 + c12/L̂1, s1/L̂2 + s12/L̂1, L̂3·(s23/L̂2 + s3/L̂1)].
+  const JinvPartial hx = fx::narrow<JinvPartial>(r2 * trig.t1.cos + r1 * trig.t12.cos, sat);
+  const JinvPartial hy = fx::narrow<JinvPartial>(r2 * trig.t1.sin + r1 * trig.t12.sin, sat);
+  const JinvPartial hp = fx::narrow<JinvPartial>(r2 * trig.t23.sin + r1 * trig.t3.sin, sat);
+  const JinvPartialAngle hphi = fx::narrow<JinvPartialAngle>(L[2] * hp, sat);
+  j.xy[1][0] = fx::narrow<JinvEntry>(-(rs * hx), sat);
+  j.xy[1][1] = fx::narrow<JinvEntry>(-(rs * hy), sat);
+  j.phi[1] = fx::narrow<JinvAngle>(-(rs * hphi), sat);
+  return j;
+}
+
+std::array<Rate, 3> joint_rates(const JacobianInverse& j, const ArmTarget& t, Saturation& sat) {
+  // Q50 (±8192 rad/s): JinvEntry·Speed is Q50, JinvAngle·Rate Q49.
+  const fx::Wide<50> w1 = j.xy[0][0] * t.x_dot + j.xy[0][1] * t.y_dot + up<50>(j.phi[0] * t.phi_dot);
+  const fx::Wide<50> w2 = j.xy[1][0] * t.x_dot + j.xy[1][1] * t.y_dot + up<50>(j.phi[1] * t.phi_dot);
+  const fx::Wide<50> w3 = up<50>(t.phi_dot) - w1 - w2;  // Ĵ row 3: θ̇1 + θ̇2 + θ̇3 = φ̇
+  return {fx::narrow<Rate>(w1, sat), fx::narrow<Rate>(w2, sat), fx::narrow<Rate>(w3, sat)};
+}
+
+}  // namespace wmm::core

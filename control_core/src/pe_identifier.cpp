@@ -1,0 +1,218 @@
+// Wheel law `pe` (control-law.md section 4b): filter, normalised gradient step, projection, skip rule.
+#include "wmm/core/pe_identifier.hpp"
+
+#include "wide_sum.hpp"
+
+namespace wmm::core {
+
+using detail::up;
+
+namespace {
+
+using HornerTerm = fx::Fixed<30, u::One>;  // ±2, 9.3e-10: Horner partial sums of the α series
+constexpr int kSeriesTerms = 13;           // remainder (λT)^13/13! < 1.7e-10 for λT < 1
+
+// A positive Wide<52> as mantissa·2^exponent with the mantissa in [1, 2): the pe step divides by
+// m², whose useful range (v_n² ≈ 6e-5 up to 10^3) is wider than any 32-bit format.
+struct Normalised {
+  Mantissa mantissa{};
+  int shift = 0;  // raw(m²) ≈ raw(mantissa)·2^shift
+};
+
+Normalised normalise(fx::Wide<52> w) {
+  const std::int64_t raw = w.raw();
+  const int bits = 64 - __builtin_clzll(static_cast<unsigned long long>(raw));
+  int shift = bits - 31;
+  std::int64_t m = 0;
+  if (shift > 0) {
+    m = (raw + (std::int64_t{1} << (shift - 1))) >> shift;
+    if (m == (std::int64_t{1} << 31)) {  // rounding carried into bit 31
+      m >>= 1;
+      ++shift;
+    }
+  } else {
+    m = raw << -shift;
+  }
+  return {Mantissa::from_raw(static_cast<std::int32_t>(m)), shift};
+}
+
+// raw(w)·2^-shift rounded, as Wide<30> (the caller reads it as value·2^-30).
+fx::Wide<30> shifted(fx::Wide<52> w, int shift, Saturation& sat) {
+  const std::int64_t raw = w.raw();
+  if (shift > 0) {
+    const std::int64_t half = std::int64_t{1} << (shift - 1);
+    std::int64_t r = 0;
+    if (__builtin_add_overflow(raw, half, &r)) {
+      sat.note();
+      return fx::Wide<30>::from_raw(INT64_MAX >> shift);
+    }
+    return fx::Wide<30>::from_raw(r >> shift);
+  }
+  const std::int64_t limit = INT64_MAX >> -shift;
+  if (raw > limit || raw < -limit) {
+    sat.note();
+    return fx::Wide<30>::from_raw(raw < 0 ? -limit : limit);
+  }
+  return fx::Wide<30>::from_raw(static_cast<std::int64_t>(static_cast<std::uint64_t>(raw) << -shift));
+}
+
+// One filter step a ← (1−α)·a + α·b, rounded once.
+PeRate filtered(PeRate a, PeRate b, FilterGain alpha, FilterGain one_minus_alpha, Saturation& sat) {
+  return fx::narrow<PeRate>(a * one_minus_alpha + b * alpha, sat);
+}
+
+}  // namespace
+
+FilterGain filter_gain(Gain lambda, Period period, Saturation& sat) {
+  const FilterGain x = fx::narrow<FilterGain>(lambda * period, sat);
+  // 1 − e^(−x) = x·(1 − x/2·(1 − x/3·(1 − …))), evaluated from the innermost term out.
+  HornerTerm h = HornerTerm::from(1.0);
+  for (int n = kSeriesTerms; n >= 2; --n) {
+    const HornerTerm xh = fx::narrow<HornerTerm>(x * h, sat);
+    const std::int32_t q = (xh.raw() + n / 2) / n;  // xh ≥ 0 (0 ≤ x < 1, 0 < h ≤ 1)
+    h = fx::narrow<HornerTerm>(HornerTerm::from(1.0).wide() - HornerTerm::from_raw(q).wide(), sat);
+  }
+  return fx::narrow<FilterGain>(x * h, sat);
+}
+
+Regressor pe_regressor(const Inputs& in, const Configuration& conf, const JointTrig& trig,
+                       const PlatformCommand& platform, PeInvParam inv_rho, PeInvParam inv_kappa, Saturation& sat) {
+  const Speed sv = fx::narrow<Speed>(platform.v_Pd * inv_rho, sat);
+  const Rate sw = fx::narrow<Rate>(platform.omega_Pd * inv_kappa, sat);
+  const Trig c = trig.e6.cos, s = trig.e6.sin;
+  // Lever arms of the turn-rate column, Q59 (±16 m).
+  const Length arm1 = fx::narrow<Length>(up<59>(in.e2) + conf.y_hat * c - conf.x_hat * s, sat);
+  const Length arm2 = fx::narrow<Length>(-up<59>(in.e1) - conf.y_hat * s - conf.x_hat * c, sat);
+  Regressor w;
+  w[0] = {fx::narrow<PeRate>(-(sv * c), sat), fx::narrow<PeRate>(sw * arm1, sat)};
+  w[1] = {fx::narrow<PeRate>(sv * s, sat), fx::narrow<PeRate>(sw * arm2, sat)};
+  w[2] = {PeRate::zero(), fx::narrow<PeRate>(-sw.wide(), sat)};
+  return w;
+}
+
+void PeIdentifier::configure(const Config& cfg, Saturation& sat) {
+  using InvTime = fx::Fixed<24, u::PerSecond>;  // ±128 1/s: 1/τ (validation: τ > T ≥ 1/128 s)
+  alpha_ = filter_gain(cfg.pe.lambda, cfg.period, sat);
+  one_minus_alpha_ = fx::narrow<FilterGain>(fx::Wide<31>::from_raw(std::int64_t{1} << 31) - alpha_.wide(), sat);
+  step_gain_ = fx::narrow<StepGain>(cfg.period * fx::reciprocal<InvTime>(cfg.pe.tau, sat), sat);
+  inv_period_ = fx::reciprocal<InvPeriod>(cfg.period, sat);
+  v_n_squared_ = (cfg.pe.v_n * cfg.pe.v_n).align<52>();
+  lo_ = fx::reciprocal<PeParam>(cfg.pe.hi, sat);
+  hi_ = fx::reciprocal<PeParam>(cfg.pe.lo, sat);
+  k_ = {cfg.k14[0], cfg.k14[1], cfg.k14[2]};
+  initial_ = {cfg.initial.a1, cfg.initial.a2};
+  reset();
+}
+
+void PeIdentifier::reset() {
+  theta_ = {PeParam::from(1.0), PeParam::from(1.0)};
+  inv_rho_ = inv_kappa_ = PeInvParam::from(1.0);
+  wheel_ = initial_;
+  have_previous_ = false;
+  filter_started_ = false;
+  z_f_ = {};
+  W_f_ = {};
+  prev_W_ = {};
+  projections_ = 0;
+}
+
+std::array<PeRate, 3> PeIdentifier::measured_regression(const Inputs& in, Saturation& sat) const {
+  // z = Δe/T − n_{k−1} + W_{k−1}·θ̂_{k−1}, with n = −K·e.
+  const SeamError d1 = fx::narrow<SeamError>(in.e1 - prev_e1_, sat);
+  const SeamError d2 = fx::narrow<SeamError>(in.e2 - prev_e2_, sat);
+  const Angle d3 = fx::wrap_angle(in.e3 - prev_e3_);
+  const auto model = [&](std::size_t row) {
+    return prev_W_[row][0] * prev_theta_.rho + prev_W_[row][1] * prev_theta_.kappa;  // Q55
+  };
+  // Rows 1, 2 at Q57 (±64 m/s): SeamError·InvPeriod is Q53, Gain·SeamError Q57.
+  const fx::Wide<57> z1 = up<57>(d1 * inv_period_) + k_[0] * prev_e1_ + up<57>(model(0));
+  const fx::Wide<57> z2 = up<57>(d2 * inv_period_) + k_[1] * prev_e2_ + up<57>(model(1));
+  // Row 3 at Q55 (±256 rad/s): Angle·InvPeriod is Q48, Gain·Angle Q52.
+  const fx::Wide<55> z3 = up<55>(d3 * inv_period_) + up<55>(k_[2] * prev_e3_) + model(2);
+  return {fx::narrow<PeRate>(z1, sat), fx::narrow<PeRate>(z2, sat), fx::narrow<PeRate>(z3, sat)};
+}
+
+bool PeIdentifier::project(PeParam& p) const {
+  if (p < lo_) {
+    p = lo_;
+    return true;
+  }
+  if (p > hi_) {
+    p = hi_;
+    return true;
+  }
+  return false;
+}
+
+void PeIdentifier::set_estimates(Saturation& sat) {
+  inv_rho_ = fx::reciprocal<PeInvParam>(theta_.rho, sat);
+  inv_kappa_ = fx::reciprocal<PeInvParam>(theta_.kappa, sat);
+  wheel_.a1 = fx::narrow<InvLength>(initial_.a1 * inv_rho_, sat);
+  wheel_.a2 = fx::narrow<Ratio>(initial_.a2 * inv_kappa_, sat);
+}
+
+PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration& conf, const JointTrig& trig,
+                                          const PlatformCommand& platform, Saturation& sat) {
+  Result r;
+  const Regressor w_now = pe_regressor(in, conf, trig, platform, inv_rho_, inv_kappa_, sat);
+  const PeParams theta_now = theta_;
+  r.skipped = !have_previous_ || in.v_R != prev_v_R_ || in.omega_R != prev_omega_R_;
+  if (!r.skipped) {
+    const std::array<PeRate, 3> z = measured_regression(in, sat);
+    if (!filter_started_) {
+      z_f_ = z;
+      W_f_ = prev_W_;
+      filter_started_ = true;
+    } else {
+      for (std::size_t i = 0; i < 3; ++i) {
+        z_f_[i] = filtered(z_f_[i], z[i], alpha_, one_minus_alpha_, sat);
+        for (std::size_t j = 0; j < 2; ++j) {
+          W_f_[i][j] = filtered(W_f_[i][j], prev_W_[i][j], alpha_, one_minus_alpha_, sat);
+        }
+      }
+    }
+    // ε = z_f − W_f·θ̂_k; S = diag(1, 1, D̂²) is applied by scaling row 3 with D̂ (Q55, ±256).
+    std::array<PeRate, 3> eps{};
+    for (std::size_t i = 0; i < 3; ++i) {
+      eps[i] = fx::narrow<PeRate>(up<55>(z_f_[i]) - W_f_[i][0] * theta_now.rho - W_f_[i][1] * theta_now.kappa, sat);
+    }
+    Regressor ws = W_f_;
+    for (std::size_t j = 0; j < 2; ++j) ws[2][j] = fx::narrow<PeRate>(conf.D_hat * W_f_[2][j], sat);
+    eps[2] = fx::narrow<PeRate>(conf.D_hat * eps[2], sat);
+    // m² = v_n² + Σ S_ii·|row i of W_f|² and g = W_fᵀ·S·ε, both exact at Q52.
+    fx::Wide<52> m2 = v_n_squared_;
+    std::array<fx::Wide<52>, 2> g{};
+    for (std::size_t i = 0; i < 3; ++i) {
+      for (std::size_t j = 0; j < 2; ++j) {
+        m2 = m2 + ws[i][j] * ws[i][j];
+        g[j] = g[j] + ws[i][j] * eps[i];
+      }
+    }
+    // θ̂ ← θ̂_k + (T/τ)·g/m², with m² = mantissa·2^shift (raw) so that g/m² loses no precision.
+    const Normalised n = normalise(m2);
+    const Mantissa inv_mantissa = fx::reciprocal<Mantissa>(n.mantissa, sat);
+    const StepGain gain = fx::narrow<StepGain>(step_gain_ * inv_mantissa, sat);
+    std::array<PeParam, 2> next{};
+    const std::array<PeParam, 2> now = {theta_now.rho, theta_now.kappa};
+    for (std::size_t j = 0; j < 2; ++j) {
+      const NormalisedGradient ratio = fx::narrow<NormalisedGradient>(shifted(g[j], n.shift, sat), sat);
+      next[j] = fx::narrow<PeParam>(up<55>(now[j]) + ratio * gain, sat);  // Q55 (±256)
+      r.projected = project(next[j]) || r.projected;
+    }
+    if (r.projected) ++projections_;
+    theta_ = {next[0], next[1]};
+    set_estimates(sat);
+  }
+  // Memory for tick k+1: this tick's e, reference, W_k and θ̂_k (before the update).
+  prev_e1_ = in.e1;
+  prev_e2_ = in.e2;
+  prev_e3_ = in.e3;
+  prev_v_R_ = in.v_R;
+  prev_omega_R_ = in.omega_R;
+  prev_W_ = w_now;
+  prev_theta_ = theta_now;
+  have_previous_ = true;
+  return r;
+}
+
+}  // namespace wmm::core

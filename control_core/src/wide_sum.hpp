@@ -1,0 +1,25 @@
+#pragma once
+// Exact promotion of a Wide to more fraction bits, so that products of different formats can be
+// summed before their one rounding.
+#include "wmm/fixed/fixed.hpp"
+
+namespace wmm::core::detail {
+
+template <int G, int F>
+[[nodiscard]] constexpr fx::Wide<G> up(fx::Wide<F> w) {
+  static_assert(G >= F, "up<G> only adds fraction bits (exact); narrow() rounds");
+  return w.template align<G>();
+}
+
+template <int G, int F, class U>
+[[nodiscard]] constexpr fx::Wide<G> up(fx::Fixed<F, U> x) {
+  return up<G>(x.wide());
+}
+
+// −x for values that cannot be INT32_MIN (sin, cos, anything symmetric in its format).
+template <class T>
+[[nodiscard]] constexpr T negated(T x) {
+  return T::from_raw(-x.raw());
+}
+
+}  // namespace wmm::core::detail
