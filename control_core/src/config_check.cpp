@@ -20,11 +20,12 @@ ConfigError validate(const Config& c) {
   for (const Gamma g : c.gamma) {
     if (!(g > Gamma::from(1.0 / 16.0))) return ConfigError::kGamma;
   }
-  for (const GammaP g : c.gamma_p) {
-    // T·γP < 2048 with T ≤ 0.5 s holds for γP < 4096; check the product exactly.
-    if (!positive(g) || std::int64_t{g.raw()} * c.period.raw() >= (std::int64_t{2048} << 46)) {
-      return ConfigError::kGammaP;
-    }
+  // T·γP1 < 2048 s and T·γP2 < 8 s (their formats), checked on the exact Q46 product.
+  const std::int64_t tg1 = std::int64_t{c.gamma_p[0].raw()} * c.period.raw();
+  const std::int64_t tg2 = std::int64_t{c.gamma_p[1].raw()} * c.period.raw();
+  if (!positive(c.gamma_p[0]) || !positive(c.gamma_p[1]) || tg1 >= (std::int64_t{2048} << 46) ||
+      tg2 >= (std::int64_t{8} << 46)) {
+    return ConfigError::kGammaP;
   }
   if (c.wheel_law != WheelLaw::paper && c.wheel_law != WheelLaw::pe && c.wheel_law != WheelLaw::frozen) {
     return ConfigError::kWheelLaw;

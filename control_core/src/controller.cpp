@@ -31,6 +31,8 @@ Controller::Controller(const Config& config) : config_(config), config_error_(va
 
 void Controller::reset() {
   estimates_ = config_.initial;
+  for (std::size_t i = 0; i < 3; ++i) link_acc_[i] = estimates_.links[i].wide().align<59>();
+  wheel_acc_ = {estimates_.a1.wide().align<50>(), estimates_.a2.wide().align<52>()};
   pe_.reset();
 }
 
@@ -77,13 +79,14 @@ Outputs Controller::step(const Inputs& in) {
   out.e6 = conf.e6;
 
   // Step 5: adaptation with this tick's values; the next tick sees the updated estimates.
-  const LinkUpdate links = link_adaptation(estimates_.links, in, trig, platform, rates, gains_, rob, sat);
+  const LinkUpdate links = link_adaptation(link_acc_, in, trig, platform, rates, gains_, rob, sat);
   if (links.projected) out.flags |= kFlagLinkProjected;
   switch (config_.wheel_law) {
     case WheelLaw::paper: {
-      const WheelParams a = wheel_adaptation_paper({estimates_.a1, estimates_.a2}, conf, platform, gains_, sat);
-      estimates_.a1 = a.a1;
-      estimates_.a2 = a.a2;
+      const PaperWheelUpdate a = wheel_adaptation_paper(wheel_acc_, conf, platform, gains_, sat);
+      wheel_acc_ = a.acc;
+      estimates_.a1 = a.params.a1;
+      estimates_.a2 = a.params.a2;
       break;
     }
     case WheelLaw::pe: {
@@ -97,6 +100,7 @@ Outputs Controller::step(const Inputs& in) {
     case WheelLaw::frozen:
       break;
   }
+  link_acc_ = links.acc;
   estimates_.links = links.links;
 
   out.saturations = sat.count() + construction_saturations_;

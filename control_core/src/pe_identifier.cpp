@@ -12,14 +12,14 @@ namespace {
 using HornerTerm = fx::Fixed<30, u::One>;  // ±2, 9.3e-10: Horner partial sums of the α series
 constexpr int kSeriesTerms = 13;           // remainder (λT)^13/13! < 1.7e-10 for λT < 1
 
-// A positive Wide<52> as mantissa·2^exponent with the mantissa in [1, 2): the pe step divides by
+// A positive Wide<56> as mantissa·2^exponent with the mantissa in [1, 2): the pe step divides by
 // m², whose useful range (v_n² ≈ 6e-5 up to 10^3) is wider than any 32-bit format.
 struct Normalised {
   Mantissa mantissa{};
   int shift = 0;  // raw(m²) ≈ raw(mantissa)·2^shift
 };
 
-Normalised normalise(fx::Wide<52> w) {
+Normalised normalise(fx::Wide<56> w) {
   const std::int64_t raw = w.raw();
   const int bits = 64 - __builtin_clzll(static_cast<unsigned long long>(raw));
   int shift = bits - 31;
@@ -37,7 +37,7 @@ Normalised normalise(fx::Wide<52> w) {
 }
 
 // raw(w)·2^-shift rounded, as Wide<30> (the caller reads it as value·2^-30).
-fx::Wide<30> shifted(fx::Wide<52> w, int shift, Saturation& sat) {
+fx::Wide<30> shifted(fx::Wide<56> w, int shift, Saturation& sat) {
   const std::int64_t raw = w.raw();
   if (shift > 0) {
     const std::int64_t half = std::int64_t{1} << (shift - 1);
@@ -96,7 +96,7 @@ void PeIdentifier::configure(const Config& cfg, Saturation& sat) {
   one_minus_alpha_ = fx::narrow<FilterGain>(fx::Wide<31>::from_raw(std::int64_t{1} << 31) - alpha_.wide(), sat);
   step_gain_ = fx::narrow<StepGain>(cfg.period * fx::reciprocal<InvTime>(cfg.pe.tau, sat), sat);
   inv_period_ = fx::reciprocal<InvPeriod>(cfg.period, sat);
-  v_n_squared_ = (cfg.pe.v_n * cfg.pe.v_n).align<52>();
+  v_n_squared_ = cfg.pe.v_n * cfg.pe.v_n;  // Q56, exact
   lo_ = fx::reciprocal<PeParam>(cfg.pe.hi, sat);
   hi_ = fx::reciprocal<PeParam>(cfg.pe.lo, sat);
   k_ = {cfg.k14[0], cfg.k14[1], cfg.k14[2]};
@@ -106,6 +106,7 @@ void PeIdentifier::configure(const Config& cfg, Saturation& sat) {
 
 void PeIdentifier::reset() {
   theta_ = {PeParam::from(1.0), PeParam::from(1.0)};
+  theta_acc_ = {theta_.rho.wide().align<55>(), theta_.kappa.wide().align<55>()};
   inv_rho_ = inv_kappa_ = PeInvParam::from(1.0);
   wheel_ = initial_;
   have_previous_ = false;
@@ -122,13 +123,13 @@ std::array<PeRate, 3> PeIdentifier::measured_regression(const Inputs& in, Satura
   const SeamError d2 = fx::narrow<SeamError>(in.e2 - prev_e2_, sat);
   const Angle d3 = fx::wrap_angle(in.e3 - prev_e3_);
   const auto model = [&](std::size_t row) {
-    return prev_W_[row][0] * prev_theta_.rho + prev_W_[row][1] * prev_theta_.kappa;  // Q55
+    return prev_W_[row][0] * prev_theta_.rho + prev_W_[row][1] * prev_theta_.kappa;  // Q57
   };
   // Rows 1, 2 at Q57 (±64 m/s): SeamError·InvPeriod is Q53, Gain·SeamError Q57.
-  const fx::Wide<57> z1 = up<57>(d1 * inv_period_) + k_[0] * prev_e1_ + up<57>(model(0));
-  const fx::Wide<57> z2 = up<57>(d2 * inv_period_) + k_[1] * prev_e2_ + up<57>(model(1));
-  // Row 3 at Q55 (±256 rad/s): Angle·InvPeriod is Q48, Gain·Angle Q52.
-  const fx::Wide<55> z3 = up<55>(d3 * inv_period_) + up<55>(k_[2] * prev_e3_) + model(2);
+  const fx::Wide<57> z1 = up<57>(d1 * inv_period_) + k_[0] * prev_e1_ + model(0);
+  const fx::Wide<57> z2 = up<57>(d2 * inv_period_) + k_[1] * prev_e2_ + model(1);
+  // Row 3 at Q57 (±64 rad/s): Angle·InvPeriod is Q48, Gain·Angle Q52.
+  const fx::Wide<57> z3 = up<57>(d3 * inv_period_) + up<57>(k_[2] * prev_e3_) + model(2);
   return {fx::narrow<PeRate>(z1, sat), fx::narrow<PeRate>(z2, sat), fx::narrow<PeRate>(z3, sat)};
 }
 
@@ -171,17 +172,17 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
         }
       }
     }
-    // ε = z_f − W_f·θ̂_k; S = diag(1, 1, D̂²) is applied by scaling row 3 with D̂ (Q55, ±256).
+    // ε = z_f − W_f·θ̂_k; S = diag(1, 1, D̂²) is applied by scaling row 3 with D̂ (Q57, ±64).
     std::array<PeRate, 3> eps{};
     for (std::size_t i = 0; i < 3; ++i) {
-      eps[i] = fx::narrow<PeRate>(up<55>(z_f_[i]) - W_f_[i][0] * theta_now.rho - W_f_[i][1] * theta_now.kappa, sat);
+      eps[i] = fx::narrow<PeRate>(up<57>(z_f_[i]) - W_f_[i][0] * theta_now.rho - W_f_[i][1] * theta_now.kappa, sat);
     }
     Regressor ws = W_f_;
     for (std::size_t j = 0; j < 2; ++j) ws[2][j] = fx::narrow<PeRate>(conf.D_hat * W_f_[2][j], sat);
     eps[2] = fx::narrow<PeRate>(conf.D_hat * eps[2], sat);
-    // m² = v_n² + Σ S_ii·|row i of W_f|² and g = W_fᵀ·S·ε, both exact at Q52.
-    fx::Wide<52> m2 = v_n_squared_;
-    std::array<fx::Wide<52>, 2> g{};
+    // m² = v_n² + Σ S_ii·|row i of W_f|² and g = W_fᵀ·S·ε, both exact at Q56 (±128).
+    fx::Wide<56> m2 = v_n_squared_;
+    std::array<fx::Wide<56>, 2> g{};
     for (std::size_t i = 0; i < 3; ++i) {
       for (std::size_t j = 0; j < 2; ++j) {
         m2 = m2 + ws[i][j] * ws[i][j];
@@ -193,11 +194,14 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
     const Mantissa inv_mantissa = fx::reciprocal<Mantissa>(n.mantissa, sat);
     const StepGain gain = fx::narrow<StepGain>(step_gain_ * inv_mantissa, sat);
     std::array<PeParam, 2> next{};
-    const std::array<PeParam, 2> now = {theta_now.rho, theta_now.kappa};
     for (std::size_t j = 0; j < 2; ++j) {
       const NormalisedGradient ratio = fx::narrow<NormalisedGradient>(shifted(g[j], n.shift, sat), sat);
-      next[j] = fx::narrow<PeParam>(up<55>(now[j]) + ratio * gain, sat);  // Q55 (±256)
-      r.projected = project(next[j]) || r.projected;
+      theta_acc_[j] = theta_acc_[j] + ratio * gain;  // Q55 (±256)
+      next[j] = fx::narrow<PeParam>(theta_acc_[j], sat);
+      if (project(next[j])) {
+        theta_acc_[j] = up<55>(next[j]);
+        r.projected = true;
+      }
     }
     if (r.projected) ++projections_;
     theta_ = {next[0], next[1]};

@@ -2,6 +2,7 @@
 // The control tick of shared/design/control-law.md section 4, in fixed point.
 // Plain structs in, plain structs out; nothing here knows about hardware, files or clocks.
 // The data types (Config, Inputs, Outputs, Estimates, Flag) live in interface.hpp.
+#include <array>
 #include <cstdint>
 
 #include "wmm/core/interface.hpp"
@@ -31,7 +32,9 @@ class Controller {
   ConfigError config_error_ = ConfigError::kOk;
   DerivedGains gains_{};
   std::uint32_t construction_saturations_ = 0;  // deriving constants saturated (reported on every tick)
-  Estimates estimates_{};
+  Estimates estimates_{};  // rounded from the accumulators below after each update
+  std::array<LinkAccumulator, 3> link_acc_{};
+  WheelAccumulator wheel_acc_{};
   PeIdentifier pe_{};
 };
 

@@ -58,8 +58,8 @@ enum class ConfigError : std::uint8_t {
   kGainK,           // k1..k4 must be > 0
   kGainK5,          // k5 must be > 0
   kGainK6,          // k6 must be > 0
-  kGamma,           // γ1..γ3 must be > 0 and T/γi must fit (γi ≥ T/8)
-  kGammaP,          // γP1, γP2 must be > 0 and T·γP must be < 2048
+  kGamma,           // γ1..γ3 must be > 1/16 (1/γi and T/γi fit their formats)
+  kGammaP,          // γP1, γP2 must be > 0 with T·γP1 < 2048 s, T·γP2 < 8 s
   kWheelLaw,        // not one of paper, pe, frozen
   kPeTau,           // τ must be > T
   kPeVn,            // v_n must be > 0

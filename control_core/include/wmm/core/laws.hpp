@@ -80,17 +80,27 @@ struct WheelCommand {
 // Constants folded from the Config at construction (no floating point, no division at run time).
 struct DerivedGains {
   std::array<LinkStepGain, 3> link_step{};   // T/γi
-  std::array<WheelStepGain, 2> wheel_step{}; // T·γP1, T·γP2
+  WheelStepGain a1_step{};                   // T·γP1
+  TurnStepGain a2_step{};                    // T·γP2
 };
 [[nodiscard]] DerivedGains derive_gains(const Config& cfg, Saturation& sat);
 
+// The estimates are integrated at more fraction bits than their boundary format, so increments
+// below its lsb still add up as they do in the spec's law; each tick uses the rounded values.
+using LinkAccumulator = fx::Wide<59>;  // L̂i at Q59 (±16 m)
+struct WheelAccumulator {
+  fx::Wide<50> a1{};  // â1 at Q50 (±8192 1/m)
+  fx::Wide<52> a2{};  // â2 at Q52 (±2048)
+};
+
 // Step 5, link lengths (eq. 29): L̂i ← L̂i + (T/γi)·Ωi·(e1·cos βi − e2·sin βi).
-// Returns the new estimates; `projected` tells whether the robustness option clipped one.
+// `projected` tells whether the robustness option clipped one.
 struct LinkUpdate {
-  std::array<Length, 3> links{};
+  std::array<LinkAccumulator, 3> acc{};
+  std::array<Length, 3> links{};  // acc rounded: the estimates of the next tick
   bool projected = false;
 };
-[[nodiscard]] LinkUpdate link_adaptation(const std::array<Length, 3>& links, const Inputs& in,
+[[nodiscard]] LinkUpdate link_adaptation(const std::array<LinkAccumulator, 3>& acc, const Inputs& in,
                                          const JointTrig& trig, const PlatformCommand& platform,
                                          const std::array<Rate, 3>& theta_dot, const DerivedGains& gains,
                                          const Robustness& rob, Saturation& sat);
@@ -100,8 +110,12 @@ struct WheelParams {
   InvLength a1{};
   Ratio a2{};
 };
-[[nodiscard]] WheelParams wheel_adaptation_paper(const WheelParams& a, const Configuration& conf,
-                                                 const PlatformCommand& platform, const DerivedGains& gains,
-                                                 Saturation& sat);
+struct PaperWheelUpdate {
+  WheelAccumulator acc{};
+  WheelParams params{};  // acc rounded
+};
+[[nodiscard]] PaperWheelUpdate wheel_adaptation_paper(const WheelAccumulator& acc, const Configuration& conf,
+                                                      const PlatformCommand& platform, const DerivedGains& gains,
+                                                      Saturation& sat);
 
 }  // namespace wmm::core

@@ -45,13 +45,14 @@ class PeIdentifier {
   FilterGain alpha_{}, one_minus_alpha_{};
   StepGain step_gain_{};         // T/τ
   InvPeriod inv_period_{};       // 1/T
-  fx::Wide<52> v_n_squared_{};   // v_n² (m²/s²)
+  fx::Wide<56> v_n_squared_{};   // v_n² (m²/s²)
   PeParam lo_{}, hi_{};          // bounds of ρ̂, κ̂: 1/hi, 1/lo
   std::array<Gain, 3> k_{};      // K = diag(k1, k2, k3)
   WheelParams initial_{};        // a1(0), a2(0)
 
   // State.
   PeParams theta_{};
+  std::array<fx::Wide<55>, 2> theta_acc_{};  // θ̂ at Q55, rounded into theta_ (see LinkAccumulator)
   PeInvParam inv_rho_{}, inv_kappa_{};
   WheelParams wheel_{};
   bool have_previous_ = false;   // tick k−1's memory below is valid

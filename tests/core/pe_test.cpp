@@ -1,0 +1,136 @@
+// Wheel law `pe` (section 4b): α in fixed point, the skip rule, the identifier against the double
+// reference tick by tick, and the projection with its counter.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "support.hpp"
+#include "wmm/core/pe_identifier.hpp"
+
+namespace wmm::core::test {
+namespace {
+
+TEST(PeFilterGain, SeriesMatchesExp) {
+  struct Case {
+    Gain lambda;
+    Period T;
+  };
+  for (const Case c : {Case{Gain::from(5.0), Period::from(0.01)}, Case{Gain::from(5.0), Period::from(0.05)},
+                       Case{Gain::from(1.0), Period::from(0.001)}, Case{Gain::from(50.0), Period::from(0.0199)},
+                       Case{Gain::from(0.1), Period::from(0.01)}}) {
+    Saturation sat;
+    const double x = to_double(c.lambda) * to_double(c.T);
+    const double alpha = to_double(filter_gain(c.lambda, c.T, sat));
+    // λT is rounded to Q31 (2.3e-10) and each Horner step to Q30: a few 1e-10 in all.
+    EXPECT_NEAR(alpha, 1.0 - std::exp(-x), 2e-9) << "λT = " << x;
+    EXPECT_EQ(sat.count(), 0u);
+  }
+  Controller ctl(paper_config(WheelLaw::pe));
+  EXPECT_NEAR(to_double(ctl.pe_filter_gain()), 1.0 - std::exp(-5.0 * to_double(Period::from(0.01))), 2e-9);
+}
+
+// A deterministic smooth sequence: decaying seam error, joints moving near home.
+Inputs sequence_inputs(int k, double vR, double wR) {
+  const double t = 0.01 * k;
+  const double d = std::exp(-t / 2.0);
+  return inputs({kHome[0] + 0.05 * std::sin(0.7 * t), kHome[1] + 0.04 * std::sin(0.5 * t + 1),
+                 kHome[2] + 0.03 * std::cos(0.3 * t)},
+                0.004 * d * std::cos(1.3 * t) + 0.0004, 0.003 * d * std::sin(0.9 * t), 0.2 * d * std::cos(0.4 * t), vR, wR);
+}
+
+TEST(PeSkipRule, FirstTickAndReferenceChangesSkip) {
+  Controller ctl(paper_config(WheelLaw::pe));
+  auto step = [&](int k, double vR, double wR) { return ctl.step(sequence_inputs(k, vR, wR)); };
+  EXPECT_NE(step(0, 0.0075, 0.0).flags & kFlagPeSkipped, 0u);  // first tick: no previous
+  EXPECT_EQ(step(1, 0.0075, 0.0).flags & kFlagPeSkipped, 0u);
+  EXPECT_EQ(step(2, 0.0075, 0.0).flags & kFlagPeSkipped, 0u);
+  const Estimates before = ctl.estimates();
+  EXPECT_NE(step(3, 0.0075, 0.05).flags & kFlagPeSkipped, 0u);  // ω_R changed: segment junction
+  EXPECT_EQ(ctl.estimates().a1, before.a1);                     // no wheel update on a skipped tick
+  EXPECT_EQ(ctl.estimates().a2, before.a2);
+  EXPECT_EQ(step(4, 0.0075, 0.05).flags & kFlagPeSkipped, 0u);
+  EXPECT_NE(step(5, 0.0, 0.0).flags & kFlagPeSkipped, 0u);      // v_R changed: seam end
+  EXPECT_EQ(step(6, 0.0, 0.0).flags & kFlagPeSkipped, 0u);
+  ctl.reset();
+  EXPECT_NE(step(7, 0.0, 0.0).flags & kFlagPeSkipped, 0u);      // reset forgets the previous tick
+  // Other laws never raise the pe flag.
+  Controller paper(paper_config(WheelLaw::paper));
+  EXPECT_EQ(paper.step(sequence_inputs(0, 0.0075, 0)).flags & kFlagPeSkipped, 0u);
+}
+
+// Runs the core and the double pe reference side by side; the reference gets the core's own
+// tick values (x̂_E, ŷ_E, D̂, e6, v_Pd, ω_Pd) so only the identifier's arithmetic is compared.
+struct SideBySide {
+  Config cfg;
+  Controller ctl;
+  ref::Pe pe;
+  explicit SideBySide(const Config& c) : cfg(c), ctl(c) {
+    pe.a10 = to_double(c.initial.a1);
+    pe.a20 = to_double(c.initial.a2);
+    pe.tau = to_double(c.pe.tau);
+    pe.vn = to_double(c.pe.v_n);
+    pe.lambda = to_double(c.pe.lambda);
+    pe.lo = to_double(c.pe.lo);
+    pe.hi = to_double(c.pe.hi);
+  }
+  std::array<bool, 2> step(const Inputs& in, Outputs& o) {
+    o = ctl.step(in);
+    const ref::Est est = est_of(o.used);
+    ref::Tick t = ref::outputs(in_of(in), est, gains_of(cfg));
+    t.xE = to_double(o.e4);
+    t.D = est.L[0] * std::sin(3 * ref::kPi / 4) + est.L[1] * std::sin(ref::kPi / 4) + est.L[2];
+    t.yE = to_double(o.e5) + t.D;
+    t.e6 = to_double(o.e6);
+    t.vP = to_double(o.v_P);
+    t.wP = to_double(o.omega_P);
+    return pe.update(in_of(in), t, gains_of(cfg));
+  }
+};
+
+TEST(PeIdentifier, MatchesDoubleReferenceTickByTick) {
+  SideBySide s(paper_config(WheelLaw::pe));
+  double worst_a1 = 0, worst_a2 = 0;
+  for (int k = 0; k < 6000; ++k) {
+    const double wR = (k >= 2000 && k < 4000) ? 0.05 : 0.0;  // two junctions
+    Outputs o;
+    const auto r = s.step(sequence_inputs(k, 0.0075, wR), o);
+    ASSERT_EQ((o.flags & kFlagPeSkipped) != 0, r[0]) << "tick " << k;
+    ASSERT_EQ(o.saturations, 0u) << "tick " << k;
+    const Estimates& e = s.ctl.estimates();
+    worst_a1 = std::max(worst_a1, std::fabs(to_double(e.a1) - s.pe.a1()) / s.pe.a1());
+    worst_a2 = std::max(worst_a2, std::fabs(to_double(e.a2) - s.pe.a2()) / s.pe.a2());
+  }
+  // The estimates really moved (the synthetic errors are not those of the true plant) ...
+  EXPECT_GT(std::fabs(s.pe.rho - 1.0), 1e-3);
+  // ... and the fixed-point identifier follows the double one: W, z, ε carry 3.7e-9 (Q28) on
+  // signals ~1e-3..1e-2, i.e. ~1e-6 relative per step, filtered and integrated with gain T/τ.
+  std::printf("pe fixed vs double over 6000 ticks: max relative |Δâ1| %.3g, |Δâ2| %.3g\n", worst_a1, worst_a2);
+  EXPECT_LT(worst_a1, 3e-6);
+  EXPECT_LT(worst_a2, 3e-6);
+}
+
+TEST(PeIdentifier, ProjectionClipsAndCounts) {
+  Config c = paper_config(WheelLaw::pe);
+  c.pe.lo = Bound::from(0.999);
+  c.pe.hi = Bound::from(1.001);
+  SideBySide s(c);
+  std::uint32_t flagged = 0;
+  for (int k = 0; k < 3000; ++k) {
+    Outputs o;
+    const auto r = s.step(sequence_inputs(k, 0.0075, 0.0), o);
+    const bool clipped = (o.flags & kFlagWheelProjected) != 0;
+    EXPECT_EQ(clipped, r[1]) << "tick " << k;
+    if (clipped) ++flagged;
+    const double a1 = to_double(s.ctl.estimates().a1), a10 = to_double(c.initial.a1);
+    EXPECT_GE(a1, 0.999 * a10 * (1 - 1e-8));
+    EXPECT_LE(a1, 1.001 * a10 * (1 + 1e-8));
+  }
+  EXPECT_GT(flagged, 100u);
+  EXPECT_EQ(s.ctl.pe_projections(), flagged);
+  EXPECT_EQ(static_cast<int>(flagged), s.pe.clips);
+  s.ctl.reset();
+  EXPECT_EQ(s.ctl.pe_projections(), 0u);
+}
+
+}  // namespace
+}  // namespace wmm::core::test
