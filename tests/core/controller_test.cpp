@@ -48,7 +48,9 @@ void run_against_reference(WheelLaw law) {
     const Estimates& e = ctl.estimates();
     for (std::size_t i = 0; i < 3; ++i) worst_L = std::max(worst_L, std::fabs(to_double(e.links[i]) - est.L[i]));
     worst_a1 = std::max(worst_a1, std::fabs(to_double(e.a1) - est.a1));
-    if (law == WheelLaw::frozen) ASSERT_EQ(e.a1, cfg.initial.a1);
+    if (law == WheelLaw::frozen) {
+      ASSERT_EQ(e.a1, cfg.initial.a1);
+    }
   }
   std::printf("law %d, 6000 ticks, max |fixed − double|: θ̇ %.3g rad/s, ω_rw %.3g rad/s, L̂ %.3g m, â1 %.3g 1/m\n",
               static_cast<int>(law), worst_th, worst_w, worst_L, worst_a1);

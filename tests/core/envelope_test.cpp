@@ -155,7 +155,9 @@ TEST(Envelope, LongRunsWithPeUpdatesNeverSaturate) {
       }
     }
     EXPECT_EQ(saturations, 0u) << "law " << static_cast<int>(law);
-    if (law == WheelLaw::pe) EXPECT_GT(updates, 15000u);
+    if (law == WheelLaw::pe) {
+      EXPECT_GT(updates, 15000u);
+    }
     std::printf("law %d: 20000 ticks, %u pe updates, %u restarts\n", static_cast<int>(law), updates, restarts);
   }
 }

@@ -3,6 +3,8 @@
 // formulas (not from the fixed-point code): the tests compare each equation group with it.
 #include <array>
 #include <cmath>
+#include <cstddef>
+#include <utility>
 
 namespace wmm::core::ref {
 
@@ -53,22 +55,22 @@ inline std::array<std::array<double, 3>, 3> jacobian(const std::array<double, 3>
 
 // Gaussian elimination with partial pivoting (a generic solve, not the closed form).
 inline std::array<double, 3> solve(std::array<std::array<double, 3>, 3> A, std::array<double, 3> b) {
-  for (int c = 0; c < 3; ++c) {
-    int p = c;
-    for (int r = c + 1; r < 3; ++r)
+  for (std::size_t c = 0; c < 3; ++c) {
+    std::size_t p = c;
+    for (std::size_t r = c + 1; r < 3; ++r)
       if (std::fabs(A[r][c]) > std::fabs(A[p][c])) p = r;
     std::swap(A[c], A[p]);
     std::swap(b[c], b[p]);
-    for (int r = c + 1; r < 3; ++r) {
+    for (std::size_t r = c + 1; r < 3; ++r) {
       const double f = A[r][c] / A[c][c];
-      for (int k = c; k < 3; ++k) A[r][k] -= f * A[c][k];
+      for (std::size_t k = c; k < 3; ++k) A[r][k] -= f * A[c][k];
       b[r] -= f * b[c];
     }
   }
   std::array<double, 3> x{};
-  for (int r = 2; r >= 0; --r) {
+  for (std::size_t r = 3; r-- > 0;) {
     double s = b[r];
-    for (int k = r + 1; k < 3; ++k) s -= A[r][k] * x[k];
+    for (std::size_t k = r + 1; k < 3; ++k) s -= A[r][k] * x[k];
     x[r] = s / A[r][r];
   }
   return x;
@@ -108,7 +110,7 @@ inline std::array<double, 3> link_update(const In& in, const Est& est, const Tic
   const std::array<double, 3> beta = {in.th[1] + in.th[2], in.th[2], 0.0};
   const std::array<double, 3> Om = {t.wP + thd[0], t.wP + thd[0] + thd[1], t.wP + thd[0] + thd[1] + thd[2]};
   std::array<double, 3> L = est.L;
-  for (int i = 0; i < 3; ++i) {
+  for (std::size_t i = 0; i < 3; ++i) {
     L[i] += g.T * (1.0 / g.gamma[i]) * Om[i] * (in.e1 * std::cos(beta[i]) - in.e2 * std::sin(beta[i]));
   }
   return L;
@@ -155,7 +157,7 @@ struct Pe {
       const std::array<double, 3> e = {in.e1, in.e2, in.e3};
       const std::array<double, 3> K = {g.k1, g.k2, g.k3};
       std::array<double, 3> z{};
-      for (int i = 0; i < 3; ++i) {
+      for (std::size_t i = 0; i < 3; ++i) {
         double de = e[i] - e_prev[i];
         if (i == 2) de = wrap(de);
         const double n_prev = -K[i] * e_prev[i];
@@ -167,22 +169,22 @@ struct Pe {
         Wf = W_prev;
         filter_started = true;
       } else {
-        for (int i = 0; i < 3; ++i) {
+        for (std::size_t i = 0; i < 3; ++i) {
           zf[i] += alpha * (z[i] - zf[i]);
-          for (int j = 0; j < 2; ++j) Wf[i][j] += alpha * (W_prev[i][j] - Wf[i][j]);
+          for (std::size_t j = 0; j < 2; ++j) Wf[i][j] += alpha * (W_prev[i][j] - Wf[i][j]);
         }
       }
       const std::array<double, 3> S = {1.0, 1.0, t.D * t.D};
       std::array<double, 3> eps{};
       double m2 = vn * vn;
-      for (int i = 0; i < 3; ++i) {
+      for (std::size_t i = 0; i < 3; ++i) {
         eps[i] = zf[i] - (Wf[i][0] * rho_k + Wf[i][1] * kappa_k);
         m2 += S[i] * (Wf[i][0] * Wf[i][0] + Wf[i][1] * Wf[i][1]);
       }
       std::array<double, 2> th = {rho_k, kappa_k};
-      for (int j = 0; j < 2; ++j) {
+      for (std::size_t j = 0; j < 2; ++j) {
         double gj = 0;
-        for (int i = 0; i < 3; ++i) gj += Wf[i][j] * S[i] * eps[i];
+        for (std::size_t i = 0; i < 3; ++i) gj += Wf[i][j] * S[i] * eps[i];
         th[j] += (g.T / tau) * gj / m2;
         if (th[j] < 1.0 / hi) { th[j] = 1.0 / hi; clipped = true; }
         if (th[j] > 1.0 / lo) { th[j] = 1.0 / lo; clipped = true; }

@@ -1,0 +1,17 @@
+# Core on the target: the replay program (tests/target/core_replay.cpp) built as an ARM image per
+# wheel law; its printed raw outputs must equal those of the host build (tests/core/core_replay)
+# on the same replay file, tick for tick (bit identity).
+set(WMM_CORE_REPLAY_INPUTS "${WMM_HOST_BUILD_DIR}/tests/core/core_replay_inputs.bin" CACHE FILEPATH
+    "Replay file (docs/core.md) for the core identity tests; default: the synthetic one the host build writes")
+
+foreach(law paper pe)
+  set(image target_core_replay_${law})
+  add_executable(${image} ${CMAKE_CURRENT_LIST_DIR}/core_replay.cpp)
+  target_compile_definitions(${image} PRIVATE
+    WMM_REPLAY_INPUTS="${WMM_CORE_REPLAY_INPUTS}" WMM_REPLAY_LAW="${law}")
+  target_link_libraries(${image} PRIVATE wmm_core wmm_semihost)
+  wmm_strict(${image})
+  wmm_arm_image(${image})
+  wmm_add_identity_test(NAME target.core_replay_${law} IMAGE ${image}
+    HOST_EXE tests/core/core_replay HOST_ARGS ${WMM_CORE_REPLAY_INPUTS} ${law})
+endforeach()
