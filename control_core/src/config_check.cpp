@@ -11,7 +11,7 @@ constexpr bool positive(T x) {
 }  // namespace
 
 ConfigError validate(const Config& c) {
-  if (!(c.period > Period::zero() && c.period <= Period::from(0.5))) return ConfigError::kPeriod;
+  if (!(c.period >= Period::from(1.0 / 1024.0) && c.period <= Period::from(0.5))) return ConfigError::kPeriod;
   for (const Gain k : c.k14) {
     if (!positive(k)) return ConfigError::kGainK;
   }
@@ -30,8 +30,10 @@ ConfigError validate(const Config& c) {
   if (c.wheel_law != WheelLaw::paper && c.wheel_law != WheelLaw::pe && c.wheel_law != WheelLaw::frozen) {
     return ConfigError::kWheelLaw;
   }
-  // τ > T compared at Q30 (τ is Q24, T is Q30), and τ < 128 s by its format.
-  if (!(std::int64_t{c.pe.tau.raw()} << 6 > std::int64_t{c.period.raw()})) return ConfigError::kPeTau;
+  // τ > T compared at Q30 (τ is Q24, T is Q30), and τ > 1/64 s so that 1/τ fits its format.
+  if (!(std::int64_t{c.pe.tau.raw()} << 6 > std::int64_t{c.period.raw()}) || !(c.pe.tau > TimeConstant::from(1.0 / 64.0))) {
+    return ConfigError::kPeTau;
+  }
   if (!positive(c.pe.v_n)) return ConfigError::kPeVn;
   // 0 < λT < 1 (Q24·Q30 = Q54).
   if (!positive(c.pe.lambda) || std::int64_t{c.pe.lambda.raw()} * c.period.raw() >= (std::int64_t{1} << 54)) {

@@ -189,6 +189,7 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
         g[j] = g[j] + ws[i][j] * eps[i];
       }
     }
+    if (m2.overflow() || g[0].overflow() || g[1].overflow()) sat.note();  // far outside the envelope
     // θ̂ ← θ̂_k + (T/τ)·g/m², with m² = mantissa·2^shift (raw) so that g/m² loses no precision.
     const Normalised n = normalise(m2);
     const Mantissa inv_mantissa = fx::reciprocal<Mantissa>(n.mantissa, sat);

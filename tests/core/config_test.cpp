@@ -25,6 +25,8 @@ TEST(ConfigValidation, EachBadFieldIsNamed) {
   const Case cases[] = {
       {"zero period", [](Config& c) { c.period = Period::zero(); }, ConfigError::kPeriod, "period"},
       {"negative period", [](Config& c) { c.period = Period::from(-0.01); }, ConfigError::kPeriod, "period"},
+      {"period too short", [](Config& c) { c.period = Period::from(0.0005); }, ConfigError::kPeriod, "period"},
+      {"period too long", [](Config& c) { c.period = Period::from(0.6); }, ConfigError::kPeriod, "period"},
       {"k2 = 0", [](Config& c) { c.k14[1] = Gain::zero(); }, ConfigError::kGainK, "k14"},
       {"k5 < 0", [](Config& c) { c.k5 = CurvatureGain::from(-1.0); }, ConfigError::kGainK5, "k5"},
       {"k6 = 0", [](Config& c) { c.k6 = AngleGain::zero(); }, ConfigError::kGainK6, "k6"},

@@ -12,12 +12,11 @@ using InvLength26 = fx::Fixed<26, u::PerMetre>;       // ±32 1/m, 1.5e-8: 1/L̂
 using InvSin = fx::Fixed<25, u::One>;                 // ±64, 3e-8: 1/sin θ2 (|sin θ2| ≥ 1/64)
 using JinvEntry = fx::Fixed<22, u::PerMetre>;         // ±512 1/m, 2.4e-7: Ĵ⁻¹ columns 1, 2
 using JinvAngle = fx::Fixed<23, u::One>;              // ±256, 1.2e-7: Ĵ⁻¹ column 3 (rad/rad)
-using JinvPartial = fx::Fixed<26, u::PerMetre>;       // ±32 1/m: c1/L̂2 + c12/L̂1 and similar
-using JinvPartialAngle = fx::Fixed<26, u::One>;       // ±32: L̂3·(s23/L̂2 + s3/L̂1)
-using SquareLength = fx::Fixed<30, u::One>;           // ±2 m², 9.3e-10: D̂² of the pe weighting
+using JinvPartial = fx::Fixed<26, u::PerMetre>;       // ±32 1/m, 1.5e-8: c1/L̂2 + c12/L̂1 and similar
+using JinvPartialAngle = fx::Fixed<26, u::One>;       // ±32, 1.5e-8: L̂3·(s23/L̂2 + s3/L̂1)
 
 // Control-law products.
-using CurvatureError = fx::Fixed<24, u::PerMetre>;    // ±128 rad/m: k5·e5
+using CurvatureError = fx::Fixed<24, u::PerMetre>;    // ±128 rad/m, 6e-8: k5·e5
 
 // Adaptation gains folded with the period at construction.
 using LinkStepGain = fx::Fixed<28, u::Second>;        // ±8 s, 3.7e-9: T/γi
@@ -33,7 +32,7 @@ using MixedRate = fx::Fixed<24, u::One>;              // ±128, 6e-8: ω_Pd·(e6
 using PeRate = fx::Fixed<28, u::One>;                 // ±8, 3.7e-9: z, z_f, W, W_f, ε
 using PeParam = fx::Fixed<29, u::One>;                // ±4, 1.9e-9: θ̂ = (ρ̂, κ̂), their bounds
 using PeInvParam = fx::Fixed<30, u::One>;             // ±2, 9.3e-10: 1/ρ̂ = â1/a1(0), 1/κ̂
-using InvPeriod = fx::Fixed<20, u::PerSecond>;        // ±2048 1/s, 9.5e-7: 1/T
+using InvPeriod = fx::Fixed<20, u::PerSecond>;        // ±2048 1/s, 9.5e-7: 1/T (T ≥ 1/1024 s)
 using FilterGain = fx::Fixed<31, u::One>;             // ±1, 4.7e-10: α, 1 − α, λT
 using StepGain = fx::Fixed<31, u::One>;               // ±1, 4.7e-10: T/τ and (T/τ)/mantissa(m²)
 using Mantissa = fx::Fixed<30, u::One>;               // [1, 2): m² = mantissa·2^exponent

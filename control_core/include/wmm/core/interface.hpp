@@ -54,14 +54,14 @@ struct Config {
 // What Config field validate() found wrong (kOk: none); config_field_name() spells it.
 enum class ConfigError : std::uint8_t {
   kOk = 0,
-  kPeriod,          // T must be in (0, 0.5] s
+  kPeriod,          // T must be in [1/1024, 0.5] s
   kGainK,           // k1..k4 must be > 0
   kGainK5,          // k5 must be > 0
   kGainK6,          // k6 must be > 0
   kGamma,           // γ1..γ3 must be > 1/16 (1/γi and T/γi fit their formats)
   kGammaP,          // γP1, γP2 must be > 0 with T·γP1 < 2048 s, T·γP2 < 8 s
   kWheelLaw,        // not one of paper, pe, frozen
-  kPeTau,           // τ must be > T
+  kPeTau,           // τ must be > T and > 1/64 s
   kPeVn,            // v_n must be > 0
   kPeLambda,        // λ must be > 0 with λT < 1
   kPeBounds,        // need 0.25 < lo < 1 < hi < 4
