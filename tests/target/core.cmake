@@ -15,3 +15,11 @@ foreach(law paper pe)
   wmm_add_identity_test(NAME target.core_replay_${law} IMAGE ${image}
     HOST_EXE tests/core/core_replay HOST_ARGS ${WMM_CORE_REPLAY_INPUTS} ${law})
 endforeach()
+
+# Instructions per step() (printed; label bench, passes when it runs to the end).
+add_executable(target_core_bench ${CMAKE_CURRENT_LIST_DIR}/core_bench.cpp)
+target_link_libraries(target_core_bench PRIVATE wmm_core wmm_semihost)
+wmm_strict(target_core_bench)
+wmm_arm_image(target_core_bench)
+wmm_add_qemu_test(NAME target.core_bench IMAGE target_core_bench TIMEOUT 60)
+set_tests_properties(target.core_bench PROPERTIES LABELS "qemu;bench" PASS_REGULAR_EXPRESSION "stack used")

@@ -1,0 +1,120 @@
+// Instructions per Controller::step() on the Cortex-M, counted by TIM2 under QEMU
+// -icount shift=0 (one timer count per instruction), for the wheel laws paper and pe, over ticks
+// of a smooth input sequence near home. Prints min / median / max; never asserts speed.
+#include <array>
+#include <cstdint>
+
+#include "semihosting.hpp"
+#include "wmm/core/controller.hpp"
+
+namespace {
+
+using namespace wmm::core;
+
+// STM32F405 TIM2; QEMU does not model RCC, so there is no clock to enable or wait for.
+volatile std::uint32_t& reg(std::uint32_t offset) {
+  return *reinterpret_cast<volatile std::uint32_t*>(0x40000000u + offset);
+}
+void timer_start() {
+  reg(0x00) = 0;            // CR1: stop
+  reg(0x28) = 0;            // PSC: count every clock
+  reg(0x2C) = 0xFFFFFFFFu;  // ARR: full 32-bit range
+  reg(0x14) = 1;            // EGR.UG: load PSC/ARR
+  reg(0x24) = 0;            // CNT
+  reg(0x00) = 1;            // CR1.CEN
+}
+std::uint32_t now() { return reg(0x24); }
+
+constexpr int kTicks = 501;
+std::array<std::uint32_t, kTicks> g_counts{};
+
+void sort(std::uint32_t* v, int n) {
+  for (int i = 1; i < n; ++i) {
+    const std::uint32_t x = v[i];
+    int j = i - 1;
+    while (j >= 0 && v[j] > x) {
+      v[j + 1] = v[j];
+      --j;
+    }
+    v[j + 1] = x;
+  }
+}
+
+Config paper_config(WheelLaw law) {
+  Config c;
+  c.period = Period::from(0.01);
+  c.k14 = {Gain::from(1.4), Gain::from(1.5), Gain::from(1.7), Gain::from(1.6)};
+  c.k5 = CurvatureGain::from(65.0);
+  c.k6 = AngleGain::from(1.25);
+  c.gamma = {Gamma::from(0.265), Gamma::from(0.1875), Gamma::from(0.1635)};
+  c.gamma_p = {GammaP::from(4640.0), GammaP::from(12.4)};
+  c.wheel_law = law;
+  c.initial.links = {Length::from(0.195), Length::from(0.195), Length::from(0.195)};
+  c.initial.a1 = InvLength::from(1.0 / 0.027);
+  c.initial.a2 = Ratio::from(0.11 / 0.027);
+  return c;
+}
+
+// Tick k of a smooth sequence: joints drift from home, seam errors shrink (integer steps only).
+Inputs tick_inputs(int k) {
+  Inputs in;
+  const std::int32_t drift = k * 2000;  // 7.5e-6 rad per tick
+  in.theta = {Angle::from_raw(Angle::from(2.35619449).raw() + drift), Angle::from_raw(Angle::from(-1.57079633).raw() - drift),
+              Angle::from_raw(Angle::from(0.78539816).raw() + drift / 2)};
+  in.e1 = SeamError::from_raw(SeamError::from(0.005).raw() - k * 40000);
+  in.e2 = SeamError::from_raw(SeamError::from(0.004).raw() - k * 30000);
+  in.e3 = Angle::from_raw(Angle::from(0.26).raw() - k * 50000);
+  in.v_R = Speed::from(0.0075);
+  in.omega_R = Rate::from(0.0);
+  return in;
+}
+
+void bench(const char* name, WheelLaw law) {
+  Controller ctl(paper_config(law));
+  std::uint32_t saturations = 0;
+  for (int k = 0; k < kTicks; ++k) {
+    const Inputs in = tick_inputs(k);
+    const std::uint32_t t0 = now();
+    const Outputs o = ctl.step(in);
+    const std::uint32_t t1 = now();
+    asm volatile("" : : "r"(o.omega_rw.raw()) : "memory");
+    g_counts[static_cast<std::size_t>(k)] = t1 - t0;
+    saturations += o.saturations;
+  }
+  sort(g_counts.data(), kTicks);
+  wmm::rt::semihost_puts(name);
+  wmm::rt::semihost_puts(": min ");
+  wmm::rt::print_u32(g_counts[0]);
+  wmm::rt::semihost_puts(" median ");
+  wmm::rt::print_u32(g_counts[kTicks / 2]);
+  wmm::rt::semihost_puts(" max ");
+  wmm::rt::print_u32(g_counts[kTicks - 1]);
+  wmm::rt::semihost_puts(" instructions per step (");
+  wmm::rt::print_u32(static_cast<std::uint32_t>(kTicks));
+  wmm::rt::semihost_puts(" ticks, saturations ");
+  wmm::rt::print_u32(saturations);
+  wmm::rt::semihost_puts(")\n");
+}
+
+}  // namespace
+
+int main() {
+  timer_start();
+  const std::uint32_t a = now();
+  const std::uint32_t b = now();
+#if defined(__ARM_FP)
+  wmm::rt::semihost_puts("core bench, Cortex-M4 (TIM2 @ icount shift=0; an empty measurement costs ");
+#else
+  wmm::rt::semihost_puts("core bench, Cortex-M3 (TIM2 @ icount shift=0; an empty measurement costs ");
+#endif
+  wmm::rt::print_u32(b - a);
+  wmm::rt::semihost_puts(")\n");
+  bench("paper", WheelLaw::paper);
+  bench("pe   ", WheelLaw::pe);
+  wmm::rt::semihost_puts("sizeof(Controller) ");
+  wmm::rt::print_u32(static_cast<std::uint32_t>(sizeof(Controller)));
+  wmm::rt::semihost_puts(" bytes, stack used ");
+  wmm::rt::print_u32(wmm_rt_stack_used());
+  wmm::rt::semihost_puts(" bytes\n");
+  return 0;
+}
