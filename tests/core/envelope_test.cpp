@@ -157,8 +157,10 @@ TEST(Envelope, LongRunsWithPeUpdatesNeverSaturate) {
     EXPECT_EQ(saturations, 0u) << "law " << static_cast<int>(law);
     if (law == WheelLaw::pe) {
       EXPECT_GT(updates, 15000u);
+      std::printf("law pe: 20000 ticks, %u pe updates, %u estimate restarts\n", updates, restarts);
+    } else {
+      std::printf("law paper: 20000 ticks, %u estimate restarts\n", restarts);
     }
-    std::printf("law %d: 20000 ticks, %u pe updates, %u restarts\n", static_cast<int>(law), updates, restarts);
   }
 }
 
