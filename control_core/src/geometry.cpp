@@ -17,8 +17,8 @@ JointTrig joint_trig(const std::array<Angle, 3>& theta) {
   t.t1 = fx::sincos(theta[0]);
   t.t2 = fx::sincos(theta[1]);
   t.t3 = fx::sincos(theta[2]);
-  t.t12 = fx::sincos(fx::wrap_angle(theta[0] + theta[1]));
-  t.t23 = fx::sincos(fx::wrap_angle(theta[1] + theta[2]));
+  t.t12 = fx::sincos(theta[0] + theta[1]);  // the exact Wide sum, reduced inside sincos
+  t.t23 = fx::sincos(theta[1] + theta[2]);
   t.e6_angle = fx::wrap_angle(theta[0] + theta[1] + theta[2] - kHalfPi);
   t.e6 = fx::sincos(t.e6_angle);
   // θ1+θ2+θ3 = e6 + π/2 (mod 2π): one sincos serves both.
