@@ -46,10 +46,7 @@ int main(int argc, char** argv) {
   try {
     const Config cfg = test::paper_config(WheelLaw::paper);
     std::vector<unsigned char> bytes;
-    append(bytes, static_cast<std::int32_t>(record::kMagic));
-    append(bytes, static_cast<std::int32_t>(record::kVersion));
-    append(bytes, static_cast<std::int32_t>(record::kConfigWords));
-    append(bytes, static_cast<std::int32_t>(ticks));
+    for (const std::int32_t w : record::header(static_cast<std::uint32_t>(ticks))) append(bytes, w);
     for (const std::int32_t w : record::encode(cfg)) append(bytes, w);
     Ripple ripple;
     const double T = 0.01;

@@ -48,5 +48,16 @@ TEST(Record, InputsRoundTripAndBytesAreLittleEndian) {
   EXPECT_EQ(static_cast<std::uint32_t>(record::word_at(magic)), record::kMagic);
 }
 
+TEST(Record, HeaderIsChecked) {
+  std::uint32_t ticks = 0;
+  EXPECT_TRUE(record::valid_header(record::header(6000), ticks));
+  EXPECT_EQ(ticks, 6000u);
+  for (std::size_t i = 0; i < record::kHeaderWords; ++i) {
+    record::HeaderWords h = record::header(6000);
+    h[i] = i == 3 ? -1 : h[i] + 1;
+    EXPECT_FALSE(record::valid_header(h, ticks)) << "word " << i;
+  }
+}
+
 }  // namespace
 }  // namespace wmm::core::test

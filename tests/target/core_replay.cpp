@@ -104,10 +104,9 @@ int replay(const char* path, const char* law_name) {
     write_err("\n");
     return 2;
   }
-  std::array<std::int32_t, record::kHeaderWords> header{};
-  if (!read_words(header.data(), header.size()) || static_cast<std::uint32_t>(header[0]) != record::kMagic ||
-      static_cast<std::uint32_t>(header[1]) != record::kVersion ||
-      static_cast<std::size_t>(header[2]) != record::kConfigWords || header[3] < 0) {
+  record::HeaderWords header{};
+  std::uint32_t ticks = 0;
+  if (!read_words(header.data(), header.size()) || !record::valid_header(header, ticks)) {
     write_err("core_replay: not a version-1 replay file (magic, version, config size, tick count)\n");
     return 3;
   }
@@ -128,7 +127,6 @@ int replay(const char* path, const char* law_name) {
     write_err("\n");
     return 3;
   }
-  const auto ticks = static_cast<std::uint32_t>(header[3]);
   std::uint32_t saturations = 0;
   for (std::uint32_t k = 0; k < ticks; ++k) {
     record::InputWords iw{};

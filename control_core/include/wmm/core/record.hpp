@@ -16,7 +16,22 @@ inline constexpr std::size_t kHeaderWords = 4;  // magic, version, config words,
 inline constexpr std::size_t kConfigWords = 29;
 inline constexpr std::size_t kInputWords = 8;   // θ1 θ2 θ3 e1 e2 e3 v_R ω_R
 
+using HeaderWords = std::array<std::int32_t, kHeaderWords>;
 using ConfigWords = std::array<std::int32_t, kConfigWords>;
+
+// The header of a file of `ticks` records; valid_header() checks one and gives the tick count.
+[[nodiscard]] constexpr HeaderWords header(std::uint32_t ticks) {
+  return {static_cast<std::int32_t>(kMagic), static_cast<std::int32_t>(kVersion),
+          static_cast<std::int32_t>(kConfigWords), static_cast<std::int32_t>(ticks)};
+}
+[[nodiscard]] constexpr bool valid_header(const HeaderWords& h, std::uint32_t& ticks) {
+  if (static_cast<std::uint32_t>(h[0]) != kMagic || static_cast<std::uint32_t>(h[1]) != kVersion ||
+      h[2] != static_cast<std::int32_t>(kConfigWords) || h[3] < 0) {
+    return false;
+  }
+  ticks = static_cast<std::uint32_t>(h[3]);
+  return true;
+}
 using InputWords = std::array<std::int32_t, kInputWords>;
 
 [[nodiscard]] ConfigWords encode(const Config& config);
