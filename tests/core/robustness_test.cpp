@@ -1,6 +1,9 @@
 // Robustness options: off by default (the paper law exactly), each raises its flag when it acts.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "support.hpp"
 
 namespace wmm::core::test {
@@ -21,15 +24,20 @@ TEST(Robustness, OffByDefaultAndNoFlags) {
 TEST(Robustness, SingularityGuardRaisesFlagAndBoundsRates) {
   Config c = paper_config();
   const Inputs singular = inputs({2.0, 0.001, 0.5}, 0.01, 0.0, 0.0, 0.0075, 0.0);
-  {
-    Controller plain(c);
-    const Outputs o = plain.step(singular);
-    EXPECT_EQ(o.flags & kFlagSingularityGuard, 0u);
-  }
+  auto largest = [](const Outputs& o) {
+    double m = 0;
+    for (const Rate r : o.theta_dot) m = std::max(m, std::fabs(to_double(r)));
+    return m;
+  };
+  Controller plain(c);
+  const Outputs p = plain.step(singular);
+  EXPECT_EQ(p.flags & kFlagSingularityGuard, 0u);
   c.robustness.singularity_guard = true;
   Controller guarded(c);
   const Outputs o = guarded.step(singular);
   EXPECT_NE(o.flags & kFlagSingularityGuard, 0u);
+  // sin θ2 = 0.001 replaced by 0.05: the rates shrink about 50-fold.
+  EXPECT_LT(largest(o) * 20, largest(p));
   EXPECT_EQ(guarded.step(near_home()).flags & kFlagSingularityGuard, 0u);
 }
 
