@@ -1,5 +1,37 @@
 # Host simulator: plant, scenarios, reference controller, wmm-sim (issue 3).
-# (owner: simulator work) -- targets below.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 CONFIG QUIET)
+
+# The fixed backend (SIL) needs the core's control tick; until control_core defines
+# Controller::step it stays out of the build and wmm-sim offers the double reference only.
+file(GLOB _core_sources ${CMAKE_SOURCE_DIR}/control_core/src/*.cpp)
+set(_core_has_step OFF)
+foreach(f ${_core_sources})
+  file(STRINGS ${f} _hits REGEX "Controller::step")
+  if(_hits)
+    set(_core_has_step ON)
+  endif()
+endforeach()
+option(WMM_SIM_FIXED "build the fixed-point (SIL) backend of wmm-sim" ${_core_has_step})
+message(STATUS "wmm-sim: fixed backend ${WMM_SIM_FIXED}")
+
+add_library(wmm_sim STATIC
+  src/scenario.cpp src/seam.cpp src/plant.cpp src/double_controller.cpp src/runner.cpp
+  src/backends.cpp src/cli_hooks.cpp src/core_config.cpp)
+target_include_directories(wmm_sim PUBLIC include)
+target_link_libraries(wmm_sim PUBLIC wmm_core Eigen3::Eigen nlohmann_json::nlohmann_json)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(wmm_sim PUBLIC CLI11::CLI11)
+endif()
+if(WMM_SIM_FIXED)
+  target_sources(wmm_sim PRIVATE src/fixed_backend.cpp src/input_record.cpp)
+  target_compile_definitions(wmm_sim PUBLIC WMM_SIM_HAVE_FIXED=1)
+endif()
+target_link_libraries(wmm_sim PRIVATE wmm_warnings)
+
+add_executable(wmm-sim src/main.cpp)
+target_link_libraries(wmm-sim PRIVATE wmm_sim wmm_warnings)
 
 # Processor-in-the-loop bridge, its own folder and owner (issue 4).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/pil/CMakeLists.txt)

@@ -1,0 +1,25 @@
+#pragma once
+// Hooks into the wmm-sim command line, for backends compiled into the executable (see
+// backends.hpp). A hook is called with the `run` sub-command and the --controller value
+// before parsing; it may add options and set `controller` from a flag, e.g.
+//
+//   const bool hooked = (wmm::sim::register_run_options([](CLI::App& run, std::string& controller) {
+//     run.add_flag_callback("--pil", [&controller] { controller = "pil"; }, "run the firmware under QEMU");
+//   }), true);
+//
+// Values the hook captures stay alive until the run ends (they may live in static storage).
+#include <functional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace wmm::sim {
+
+using RunOptionsHook = std::function<void(CLI::App& run, std::string& controller)>;
+
+void register_run_options(RunOptionsHook hook);
+
+// Implemented in the wmm-sim program: runs every registered hook.
+void apply_run_option_hooks(CLI::App& run, std::string& controller);
+
+}  // namespace wmm::sim

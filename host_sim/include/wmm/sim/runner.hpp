@@ -1,0 +1,77 @@
+#pragma once
+// Plant and controller in lockstep (spec sections 4, 5, 7): one trace row per tick k = 0..N,
+// sampled before the tick's outputs are applied, and a summary of the run.
+#include <array>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "wmm/sim/backend.hpp"
+#include "wmm/sim/scenario.hpp"
+
+namespace wmm::sim {
+
+struct TraceRow {
+  double t = 0;
+  std::array<double, 6> e{};  // e1..e6
+  std::array<double, 3> L_hat{};
+  double r_hat = 0, b_hat = 0;
+  double X_E = 0, Y_E = 0, Phi_E = 0;
+  double X_P = 0, Y_P = 0, Phi_P = 0;
+  double X_R = 0, Y_R = 0, Phi_R = 0;
+  std::array<double, 3> theta{};
+  std::array<double, 3> theta_dot_cmd{};
+  double v_P_cmd = 0, omega_P_cmd = 0, omega_rw_cmd = 0, omega_lw_cmd = 0;
+  double v_R = 0, omega_R = 0;  // extra: the reference velocity given to the controller
+  std::uint32_t flags = 0;      // extra: wmm::core::Flag bits (0 for the double reference)
+};
+
+// Column names, spec section 7 order first, then the extras.
+[[nodiscard]] const std::array<const char*, 34>& trace_columns();
+
+struct ErrorStats {
+  double initial = 0, max_abs = 0, final = 0;
+};
+
+struct Summary {
+  std::string scenario, controller;
+  WheelLaw wheel_law = WheelLaw::paper;
+  std::uint32_t ticks = 0;
+  double period = 0, duration = 0;
+  std::array<ErrorStats, 6> errors{};
+  // First t from which |e1|,|e2| < 1e-4 m and |e3| < 1e-3 rad hold to the end.
+  std::optional<double> settling_time;
+  std::array<double, 3> L_hat{}, L_true{};
+  double r_hat = 0, r_true = 0, b_hat = 0, b_true = 0;
+  std::uint32_t flagged_ticks = 0;  // ticks with any flag set
+};
+
+inline constexpr double kSettleSeam = 1e-4;     // m, |e1| and |e2|
+inline constexpr double kSettleHeading = 1e-3;  // rad, |e3|
+
+struct RunOptions {
+  int substeps = 10;
+  std::function<void(const TraceRow&)> on_row;                     // every row, in order
+  std::function<void(const TickInput&, const TickOutput&)> on_tick;  // every controller call
+  std::function<void(std::uint32_t k, std::uint32_t N)> on_progress;  // now and then
+};
+
+[[nodiscard]] Summary run(const Scenario& sc, ControllerBackend& backend, const RunOptions& options);
+
+// Trace CSV writer: header on construction, one line per row.
+class TraceWriter {
+ public:
+  explicit TraceWriter(const std::string& path);
+  void write(const TraceRow& row);
+  void close();  // flushes; throws std::runtime_error on a write failure
+
+ private:
+  struct Impl;
+  std::shared_ptr<Impl> impl_;
+};
+
+[[nodiscard]] std::string summary_json(const Summary& s);
+[[nodiscard]] std::string summary_table(const Summary& s);
+
+}  // namespace wmm::sim

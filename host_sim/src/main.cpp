@@ -1,0 +1,137 @@
+// wmm-sim: runs a scenario with a controller backend against the ideal plant and writes
+// trace.csv and summary.json into the output folder (whole files or nothing).
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+
+#include "wmm/sim/backends.hpp"
+#include "wmm/sim/cli.hpp"
+#ifdef WMM_SIM_HAVE_FIXED
+#include "wmm/sim/input_record.hpp"
+#endif
+#include "wmm/sim/runner.hpp"
+#include "wmm/sim/scenario.hpp"
+
+namespace fs = std::filesystem;
+using namespace wmm::sim;
+
+namespace {
+
+struct RunArgs {
+  std::string scenario, out_dir, controller = default_backend(), record_inputs;
+  int substeps = 10;
+  bool quiet = false;
+};
+
+// Files are written under a temporary name and renamed once everything succeeded.
+struct PendingFile {
+  fs::path final_path, temp_path;
+  explicit PendingFile(const fs::path& p) : final_path(p), temp_path(p.string() + ".part") {}
+  ~PendingFile() {
+    std::error_code ec;
+    fs::remove(temp_path, ec);
+  }
+  void commit() { fs::rename(temp_path, final_path); }
+};
+
+void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream o(p, std::ios::binary | std::ios::trunc);
+  o << text;
+  o.close();
+  if (!o) throw std::runtime_error(p.string() + ": write failed");
+}
+
+int run_command(const RunArgs& a) {
+  const Scenario sc = load_scenario(a.scenario);
+  auto backend = make_backend(a.controller, sc);
+  if (a.substeps < 1) throw std::invalid_argument("--substeps must be >= 1");
+
+  fs::create_directories(a.out_dir);
+  PendingFile trace(fs::path(a.out_dir) / "trace.csv");
+  PendingFile summary(fs::path(a.out_dir) / "summary.json");
+  std::optional<PendingFile> record;
+#ifdef WMM_SIM_HAVE_FIXED
+  std::optional<InputRecorder> recorder;
+  if (!a.record_inputs.empty()) {
+    record.emplace(a.record_inputs);
+    recorder.emplace(record->temp_path.string(), sc);
+  }
+#else
+  if (!a.record_inputs.empty()) throw std::invalid_argument("--record-inputs needs the fixed-point core, not built in");
+#endif
+
+  TraceWriter writer(trace.temp_path.string());
+  RunOptions opt;
+  opt.substeps = a.substeps;
+  opt.on_row = [&writer](const TraceRow& r) { writer.write(r); };
+#ifdef WMM_SIM_HAVE_FIXED
+  if (recorder) opt.on_tick = [&recorder](const TickInput& in, const TickOutput&) { recorder->write(in); };
+#endif
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  int last_percent = -1;
+  if (!a.quiet) {
+    opt.on_progress = [&](std::uint32_t k, std::uint32_t N) {
+      const int p = static_cast<int>(100.0 * k / N);
+      if (p == last_percent || (!tty && p % 10 != 0 && k != N)) return;
+      last_percent = p;
+      std::fprintf(stderr, tty ? "\rwmm-sim: %s %3d%%" : "wmm-sim: %s %d%%\n", sc.name.c_str(), p);
+      if (tty && k == N) std::fputc('\n', stderr);
+    };
+  }
+  const Summary s = run(sc, *backend, opt);
+  writer.close();
+#ifdef WMM_SIM_HAVE_FIXED
+  if (recorder) recorder->close();
+#endif
+  write_text(summary.temp_path, summary_json(s));
+
+  trace.commit();
+  summary.commit();
+  if (record) record->commit();
+  std::cout << summary_table(s);
+  if (!a.quiet) std::cerr << "wmm-sim: wrote " << trace.final_path.string() << " and " << summary.final_path.string() << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"wmm-sim: welding mobile manipulator simulator (ideal plant of the control-law spec, section 5)"};
+  app.require_subcommand(1);
+
+  RunArgs a;
+  std::string controllers;
+  for (const auto& b : backends()) controllers += "\n  " + b.name + ": " + b.description;
+  auto* run_cmd = app.add_subcommand("run", "run a wmm-scenario/1 file; writes DIR/trace.csv and DIR/summary.json");
+  run_cmd->add_option("scenario", a.scenario, "scenario file (JSON, schema wmm-scenario/1)")->required();
+  run_cmd->add_option("--out,-o", a.out_dir, "output folder (created if missing)")->required();
+  run_cmd->add_option("--controller,-c", a.controller, "controller backend (default " + default_backend() + "):" + controllers);
+  run_cmd->add_option("--substeps", a.substeps, "RK4 sub-steps per control tick (default 10)")->check(CLI::PositiveNumber);
+  run_cmd->add_option("--record-inputs", a.record_inputs,
+                      "also write the quantised controller inputs of every tick to this binary file (docs/core.md layout)");
+  run_cmd->add_flag("--quiet,-q", a.quiet, "no progress or file messages on stderr (the summary table still goes to stdout)");
+  apply_run_option_hooks(*run_cmd, a.controller);
+
+  auto* check_cmd = app.add_subcommand("check", "validate scenario files and exit");
+  std::vector<std::string> to_check;
+  check_cmd->add_option("scenarios", to_check, "scenario files")->required();
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*check_cmd) {
+      for (const auto& f : to_check) {
+        const Scenario sc = load_scenario(f);
+        std::cout << f << ": ok (" << sc.name << ", " << sc.ticks() << " ticks)\n";
+      }
+      return 0;
+    }
+    return run_command(a);
+  } catch (const std::exception& e) {
+    std::cerr << "wmm-sim: error: " << e.what() << "\n";
+    return 1;
+  }
+}

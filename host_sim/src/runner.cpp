@@ -1,0 +1,219 @@
+#include "wmm/sim/runner.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "wmm/sim/plant.hpp"
+#include "wmm/sim/seam.hpp"
+
+namespace wmm::sim {
+
+const std::array<const char*, 34>& trace_columns() {
+  static const std::array<const char*, 34> names{
+      "t",         "e1",          "e2",          "e3",          "e4",           "e5",           "e6",
+      "L1_hat",    "L2_hat",      "L3_hat",      "r_hat",       "b_hat",        "X_E",          "Y_E",
+      "Phi_E",     "X_P",         "Y_P",         "Phi_P",       "X_R",          "Y_R",          "Phi_R",
+      "theta1",    "theta2",      "theta3",      "theta1_dot_cmd", "theta2_dot_cmd", "theta3_dot_cmd",
+      "v_P_cmd",   "omega_P_cmd", "omega_rw_cmd", "omega_lw_cmd", "v_R",         "omega_R",      "flags"};
+  return names;
+}
+
+Summary run(const Scenario& sc, ControllerBackend& backend, const RunOptions& options) {
+  const Seam seam = seam_of(sc);
+  Plant plant(sc.plant, initial_state(sc), options.substeps);
+  const std::uint32_t N = sc.ticks();
+
+  Summary sum;
+  sum.scenario = sc.name;
+  sum.controller = backend.name();
+  sum.wheel_law = sc.wheel_law;
+  sum.ticks = N;
+  sum.period = sc.period;
+  sum.duration = sc.duration;
+  sum.L_true = sc.plant.links;
+  sum.r_true = sc.plant.wheel_radius;
+  sum.b_true = sc.plant.half_wheelbase;
+  std::optional<double> settled_since;
+  const std::uint32_t progress_every = std::max<std::uint32_t>(1, N / 100);
+
+  for (std::uint32_t k = 0; k <= N; ++k) {
+    const double t = k * sc.period;
+    const Reference ref = reference_at(seam, sc.speed, t);
+    const SeamError err = plant.seam_error(ref.x, ref.y, ref.heading);
+    const PlantState& st = plant.state();
+
+    TickInput in;
+    in.tick = k;
+    in.theta = st.theta;
+    in.e1 = err.e1;
+    in.e2 = err.e2;
+    in.e3 = err.e3;
+    in.v_R = ref.v;
+    in.omega_R = ref.omega;
+    const TickOutput out = backend.step(in);
+    if (options.on_tick) options.on_tick(in, out);
+
+    const TorchPose E = plant.torch();
+    TraceRow row;
+    row.t = t;
+    row.e = {err.e1, err.e2, err.e3, out.e4, out.e5, out.e6};
+    row.L_hat = out.L_hat;
+    row.r_hat = out.r_hat;
+    row.b_hat = out.b_hat;
+    row.X_E = E.X;
+    row.Y_E = E.Y;
+    row.Phi_E = E.Phi;
+    row.X_P = st.X_P;
+    row.Y_P = st.Y_P;
+    row.Phi_P = st.Phi_P;
+    row.X_R = ref.x;
+    row.Y_R = ref.y;
+    row.Phi_R = ref.heading;
+    row.theta = st.theta;
+    row.theta_dot_cmd = out.theta_dot;
+    row.v_P_cmd = out.v_P;
+    row.omega_P_cmd = out.omega_P;
+    row.omega_rw_cmd = out.omega_rw;
+    row.omega_lw_cmd = out.omega_lw;
+    row.v_R = ref.v;
+    row.omega_R = ref.omega;
+    row.flags = out.flags;
+    if (options.on_row) options.on_row(row);
+
+    for (std::size_t i = 0; i < 6; ++i) {
+      ErrorStats& es = sum.errors[i];
+      if (k == 0) es.initial = row.e[i];
+      es.max_abs = std::max(es.max_abs, std::abs(row.e[i]));
+      es.final = row.e[i];
+    }
+    const bool settled = std::abs(err.e1) < kSettleSeam && std::abs(err.e2) < kSettleSeam &&
+                         std::abs(err.e3) < kSettleHeading;
+    if (!settled) {
+      settled_since.reset();
+    } else if (!settled_since) {
+      settled_since = t;
+    }
+    if (out.flags != 0) ++sum.flagged_ticks;
+    sum.L_hat = out.L_hat;
+    sum.r_hat = out.r_hat;
+    sum.b_hat = out.b_hat;
+
+    if (k < N) plant.advance({out.theta_dot, out.omega_rw, out.omega_lw}, sc.period);
+    if (options.on_progress && (k % progress_every == 0 || k == N)) options.on_progress(k, N);
+  }
+  sum.settling_time = settled_since;
+  return sum;
+}
+
+struct TraceWriter::Impl {
+  std::ofstream out;
+  std::string path;
+  char buf[64];
+
+  void number(double v) {
+    // Shortest text that reads back to the same double.
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    out.write(buf, r.ptr - buf);
+  }
+};
+
+TraceWriter::TraceWriter(const std::string& path) : impl_(std::make_shared<Impl>()) {
+  impl_->path = path;
+  impl_->out.open(path, std::ios::binary | std::ios::trunc);
+  if (!impl_->out) throw std::runtime_error(path + ": cannot open for writing");
+  const auto& cols = trace_columns();
+  for (std::size_t i = 0; i < cols.size(); ++i) impl_->out << (i ? "," : "") << cols[i];
+  impl_->out << '\n';
+}
+
+void TraceWriter::write(const TraceRow& r) {
+  Impl& w = *impl_;
+  const auto num = [&w](double v) {
+    w.number(v);
+    w.out.put(',');
+  };
+  num(r.t);
+  for (double e : r.e) num(e);
+  for (double L : r.L_hat) num(L);
+  num(r.r_hat);
+  num(r.b_hat);
+  for (double v : {r.X_E, r.Y_E, r.Phi_E, r.X_P, r.Y_P, r.Phi_P, r.X_R, r.Y_R, r.Phi_R}) num(v);
+  for (double v : r.theta) num(v);
+  for (double v : r.theta_dot_cmd) num(v);
+  for (double v : {r.v_P_cmd, r.omega_P_cmd, r.omega_rw_cmd, r.omega_lw_cmd, r.v_R, r.omega_R}) num(v);
+  w.out << r.flags << '\n';
+}
+
+void TraceWriter::close() {
+  impl_->out.flush();
+  impl_->out.close();
+  if (!impl_->out) throw std::runtime_error(impl_->path + ": write failed");
+}
+
+std::string summary_json(const Summary& s) {
+  nlohmann::ordered_json j;
+  j["scenario"] = s.scenario;
+  j["controller"] = s.controller;
+  j["wheel_law"] = to_string(s.wheel_law);
+  j["ticks"] = s.ticks;
+  j["control_period_s"] = s.period;
+  j["duration_s"] = s.duration;
+  static const char* names[6] = {"e1", "e2", "e3", "e4", "e5", "e6"};
+  for (std::size_t i = 0; i < 6; ++i) {
+    j["errors"][names[i]] = {{"initial", s.errors[i].initial}, {"max_abs", s.errors[i].max_abs},
+                             {"final", s.errors[i].final}};
+  }
+  j["settling"] = {{"seam_m", kSettleSeam}, {"heading_rad", kSettleHeading}};
+  j["settling_time_s"] = s.settling_time ? nlohmann::ordered_json(*s.settling_time) : nlohmann::ordered_json(nullptr);
+  j["estimates"] = {{"L_hat", s.L_hat},  {"L_true", s.L_true}, {"r_hat", s.r_hat},
+                    {"r_true", s.r_true}, {"b_hat", s.b_hat},   {"b_true", s.b_true}};
+  j["flagged_ticks"] = s.flagged_ticks;
+  return j.dump(2) + "\n";
+}
+
+std::string summary_table(const Summary& s) {
+  std::ostringstream o;
+  char line[160];
+  o << "scenario " << s.scenario << ", controller " << s.controller << ", wheel law " << to_string(s.wheel_law)
+    << ", " << s.ticks << " ticks of " << s.period * 1e3 << " ms\n";
+  std::snprintf(line, sizeof line, "%-10s %14s %14s %14s\n", "error", "at 0", "max |.|", "at end");
+  o << line;
+  static const char* names[6] = {"e1 [mm]", "e2 [mm]", "e3 [mrad]", "e4 [mm]", "e5 [mm]", "e6 [mrad]"};
+  for (std::size_t i = 0; i < 6; ++i) {
+    const ErrorStats& e = s.errors[i];
+    std::snprintf(line, sizeof line, "%-10s %14.6f %14.6f %14.6f\n", names[i], e.initial * 1e3, e.max_abs * 1e3,
+                  e.final * 1e3);
+    o << line;
+  }
+  if (s.settling_time) {
+    std::snprintf(line, sizeof line, "settled (|e1|,|e2| < 0.1 mm, |e3| < 1 mrad) from t = %.2f s\n",
+                  *s.settling_time);
+  } else {
+    std::snprintf(line, sizeof line, "not settled (|e1|,|e2| < 0.1 mm, |e3| < 1 mrad) at the end\n");
+  }
+  o << line;
+  std::snprintf(line, sizeof line, "%-10s %14s %14s %14s\n", "estimate", "final [mm]", "true [mm]", "error [%]");
+  o << line;
+  const auto est = [&](const char* n, double hat, double truth) {
+    std::snprintf(line, sizeof line, "%-10s %14.6f %14.6f %+14.4f\n", n, hat * 1e3, truth * 1e3,
+                  100.0 * (hat - truth) / truth);
+    o << line;
+  };
+  est("L1", s.L_hat[0], s.L_true[0]);
+  est("L2", s.L_hat[1], s.L_true[1]);
+  est("L3", s.L_hat[2], s.L_true[2]);
+  est("r", s.r_hat, s.r_true);
+  est("b", s.b_hat, s.b_true);
+  if (s.flagged_ticks) o << "ticks with controller flags: " << s.flagged_ticks << "\n";
+  return o.str();
+}
+
+}  // namespace wmm::sim

@@ -1,0 +1,253 @@
+// Strict loader for wmm-scenario/1: the first problem found stops the load with a message
+// naming the file and the JSON pointer of the offending key.
+#include "wmm/sim/scenario.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <numbers>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace wmm::sim {
+namespace {
+
+using nlohmann::json;
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// A JSON value with its pointer, so every complaint can say where it is.
+class Node {
+ public:
+  Node(const json& j, std::string path, const std::string& file) : j_(j), path_(std::move(path)), file_(file) {}
+
+  [[noreturn]] void fail(const std::string& problem) const {
+    throw ScenarioError(file_ + ": " + (path_.empty() ? "/" : path_) + ": " + problem);
+  }
+
+  // An object whose keys must all be in `allowed`.
+  void expect_object(std::initializer_list<const char*> allowed) const {
+    if (!j_.is_object()) fail("must be an object");
+    for (const auto& [key, value] : j_.items()) {
+      bool known = false;
+      for (const char* a : allowed) known = known || key == a;
+      if (!known) Node(value, path_ + "/" + key, file_).fail("unknown key");
+    }
+  }
+
+  [[nodiscard]] bool has(const char* key) const { return j_.contains(key); }
+
+  [[nodiscard]] Node at(const char* key) const {
+    if (!j_.contains(key)) Node(j_, path_ + "/" + key, file_).fail("required key missing");
+    return Node(j_.at(key), path_ + "/" + key, file_);
+  }
+
+  [[nodiscard]] Node at(std::size_t i) const { return Node(j_.at(i), path_ + "/" + std::to_string(i), file_); }
+
+  [[nodiscard]] std::string string() const {
+    if (!j_.is_string()) fail("must be a string");
+    return j_.get<std::string>();
+  }
+
+  [[nodiscard]] double number() const {
+    if (!j_.is_number()) fail("must be a number");
+    const double v = j_.get<double>();
+    if (!std::isfinite(v)) fail("must be finite");
+    return v;
+  }
+
+  [[nodiscard]] double positive() const {
+    const double v = number();
+    if (!(v > 0)) fail("must be > 0 (is " + fmt(v) + ")");
+    return v;
+  }
+
+  [[nodiscard]] double non_negative() const {
+    const double v = number();
+    if (!(v >= 0)) fail("must be >= 0 (is " + fmt(v) + ")");
+    return v;
+  }
+
+  // An array of exactly n elements.
+  [[nodiscard]] std::size_t array(std::size_t n) const {
+    if (!j_.is_array()) fail("must be an array");
+    if (n != 0 && j_.size() != n) fail("must have " + std::to_string(n) + " elements (has " + std::to_string(j_.size()) + ")");
+    return j_.size();
+  }
+
+  template <std::size_t N, class Check>
+  [[nodiscard]] std::array<double, N> numbers(Check check) const {
+    (void)array(N);
+    std::array<double, N> out{};
+    for (std::size_t i = 0; i < N; ++i) out[i] = check(at(i));
+    return out;
+  }
+
+  [[nodiscard]] const std::string& path() const { return path_; }
+  [[nodiscard]] const json& raw() const { return j_; }
+
+ private:
+  const json& j_;
+  std::string path_;
+  const std::string& file_;
+};
+
+double positive(const Node& n) { return n.positive(); }
+double non_negative(const Node& n) { return n.non_negative(); }
+double any_number(const Node& n) { return n.number(); }
+
+Pose2 pose(const Node& n) {
+  n.expect_object({"x_m", "y_m", "heading_deg"});
+  return {n.at("x_m").number(), n.at("y_m").number(), n.at("heading_deg").number() * kDeg};
+}
+
+Segment segment(const Node& n) {
+  if (!n.raw().is_object() || n.raw().size() != 1) n.fail("must be an object with exactly one key, \"line\" or \"arc\"");
+  Segment s;
+  if (n.has("line")) {
+    const Node line = n.at("line");
+    line.expect_object({"length_m"});
+    s.kind = Segment::Kind::line;
+    s.length = line.at("length_m").positive();
+  } else if (n.has("arc")) {
+    const Node arc = n.at("arc");
+    arc.expect_object({"radius_m", "angle_deg"});
+    s.kind = Segment::Kind::arc;
+    s.radius = arc.at("radius_m").positive();
+    const Node angle = arc.at("angle_deg");
+    s.angle = angle.number() * kDeg;
+    if (s.angle == 0) angle.fail("must be non-zero (positive turns left, negative right)");
+    s.length = s.radius * std::abs(s.angle);
+  } else {
+    n.expect_object({"line", "arc"});
+  }
+  return s;
+}
+
+PeParams pe_params(const Node& n) {
+  n.expect_object({"tau_s", "v_n_mps", "lambda_per_s", "bounds"});
+  PeParams p;
+  if (n.has("tau_s")) p.tau = n.at("tau_s").positive();
+  if (n.has("v_n_mps")) p.v_n = n.at("v_n_mps").positive();
+  if (n.has("lambda_per_s")) p.lambda = n.at("lambda_per_s").positive();
+  if (n.has("bounds")) {
+    const Node b = n.at("bounds");
+    const auto lohi = b.numbers<2>(positive);
+    if (!(lohi[0] <= 1.0)) b.at(std::size_t{0}).fail("lower bound must be <= 1 (is " + fmt(lohi[0]) + ")");
+    if (!(lohi[1] >= 1.0)) b.at(std::size_t{1}).fail("upper bound must be >= 1 (is " + fmt(lohi[1]) + ")");
+    if (!(lohi[0] < lohi[1])) b.fail("lower bound must be below the upper bound");
+    p.lo = lohi[0];
+    p.hi = lohi[1];
+  }
+  return p;
+}
+
+WheelLaw wheel_law(const Node& n) {
+  const std::string s = n.string();
+  if (s == "paper") return WheelLaw::paper;
+  if (s == "pe") return WheelLaw::pe;
+  if (s == "frozen") return WheelLaw::frozen;
+  n.fail("unknown wheel_law \"" + s + "\" (expected \"paper\", \"pe\" or \"frozen\")");
+}
+
+}  // namespace
+
+const char* to_string(WheelLaw law) {
+  switch (law) {
+    case WheelLaw::paper: return "paper";
+    case WheelLaw::pe: return "pe";
+    case WheelLaw::frozen: return "frozen";
+  }
+  return "?";
+}
+
+std::uint32_t Scenario::ticks() const { return static_cast<std::uint32_t>(std::llround(duration / period)); }
+
+Scenario parse_scenario(const std::string& text, const std::string& file) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw ScenarioError(file + ": invalid JSON: " + e.what());
+  }
+  Scenario sc;
+  sc.file = file;
+  const Node root(j, "", sc.file);
+  root.expect_object({"schema", "name", "duration_s", "control_period_s", "plant", "initial", "seam", "gains",
+                      "adaptation", "estimates"});
+
+  const Node schema = root.at("schema");
+  if (schema.string() != "wmm-scenario/1") schema.fail("must be \"wmm-scenario/1\" (is \"" + schema.string() + "\")");
+  const Node name = root.at("name");
+  sc.name = name.string();
+  if (sc.name.empty()) name.fail("must not be empty");
+
+  const Node duration = root.at("duration_s");
+  sc.duration = duration.positive();
+  const Node period = root.at("control_period_s");
+  sc.period = period.positive();
+  // 1 s is far beyond any sensible tick and keeps T inside the core's Period format (±2 s).
+  if (sc.period > 1.0) period.fail("must be <= 1 s (is " + fmt(sc.period) + ")");
+  const double n = sc.duration / sc.period;
+  if (std::abs(n - std::round(n)) > 1e-9 * std::max(1.0, n) || std::round(n) < 1) {
+    duration.fail("must be a whole multiple (>= 1) of control_period_s (" + fmt(sc.duration) + " / " +
+                  fmt(sc.period) + " = " + fmt(n) + ")");
+  }
+  if (n > 1e8) duration.fail("more than 1e8 ticks");
+
+  const Node plant = root.at("plant");
+  plant.expect_object({"link_lengths_m", "wheel_radius_m", "half_wheelbase_m"});
+  sc.plant.links = plant.at("link_lengths_m").numbers<3>(positive);
+  sc.plant.wheel_radius = plant.at("wheel_radius_m").positive();
+  sc.plant.half_wheelbase = plant.at("half_wheelbase_m").positive();
+
+  const Node initial = root.at("initial");
+  initial.expect_object({"joints_deg", "torch"});
+  sc.joints0 = initial.at("joints_deg").numbers<3>(any_number);
+  for (double& q : sc.joints0) q *= kDeg;
+  sc.torch0 = pose(initial.at("torch"));
+
+  const Node seam = root.at("seam");
+  seam.expect_object({"start_offset", "speed_mps", "segments"});
+  sc.seam_offset = pose(seam.at("start_offset"));
+  sc.speed = seam.at("speed_mps").non_negative();
+  const Node segments = seam.at("segments");
+  const std::size_t count = segments.array(0);
+  if (count == 0) segments.fail("must not be empty");
+  for (std::size_t i = 0; i < count; ++i) sc.segments.push_back(segment(segments.at(i)));
+
+  const Node gains = root.at("gains");
+  gains.expect_object({"k"});
+  sc.k = gains.at("k").numbers<6>(positive);
+
+  const Node adaptation = root.at("adaptation");
+  adaptation.expect_object({"gamma", "gamma_p", "wheel_law", "pe"});
+  sc.gamma = adaptation.at("gamma").numbers<3>(positive);
+  sc.gamma_p = adaptation.at("gamma_p").numbers<2>(non_negative);
+  if (adaptation.has("wheel_law")) sc.wheel_law = wheel_law(adaptation.at("wheel_law"));
+  if (adaptation.has("pe")) sc.pe = pe_params(adaptation.at("pe"));
+
+  const Node estimates = root.at("estimates");
+  estimates.expect_object({"link_lengths_m", "wheel_radius_m", "half_wheelbase_m"});
+  sc.estimates.links = estimates.at("link_lengths_m").numbers<3>(positive);
+  sc.estimates.wheel_radius = estimates.at("wheel_radius_m").positive();
+  sc.estimates.half_wheelbase = estimates.at("half_wheelbase_m").positive();
+  return sc;
+}
+
+Scenario load_scenario(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(path + ": cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_scenario(text.str(), path);
+}
+
+}  // namespace wmm::sim
