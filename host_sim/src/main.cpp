@@ -1,5 +1,6 @@
 // wmm-sim: runs a scenario with a controller backend against the ideal plant and writes
 // trace.csv and summary.json into the output folder (whole files or nothing).
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -73,8 +74,11 @@ int run_command(const RunArgs& a) {
 #endif
   const bool tty = isatty(STDERR_FILENO) != 0;
   int last_percent = -1;
+  const auto start = std::chrono::steady_clock::now();
   if (!a.quiet) {
     opt.on_progress = [&](std::uint32_t k, std::uint32_t N) {
+      // Quick runs stay silent; a run still going after half a second reports its progress.
+      if (last_percent < 0 && std::chrono::steady_clock::now() - start < std::chrono::milliseconds(500)) return;
       const int p = static_cast<int>(100.0 * k / N);
       if (p == last_percent || (!tty && p % 10 != 0 && k != N)) return;
       last_percent = p;

@@ -157,6 +157,52 @@ WheelLaw wheel_law(const Node& n) {
   n.fail("unknown wheel_law \"" + s + "\" (expected \"paper\", \"pe\" or \"frozen\")");
 }
 
+// Replays the text through a SAX pass that tracks the key path, to say where a parse failed.
+class ErrorLocator : public nlohmann::json_sax<json> {
+ public:
+  std::string path;
+
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override { return push(false); }
+  bool key(string_t& k) override {
+    stack_.back().key = k;
+    return true;
+  }
+  bool end_object() override { return pop(); }
+  bool start_array(std::size_t) override { return push(true); }
+  bool end_array() override { return pop(); }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
+    for (const Frame& f : stack_) path += "/" + (f.array ? std::to_string(f.count) : f.key);
+    return false;
+  }
+
+ private:
+  struct Frame {
+    bool array = false;
+    std::size_t count = 0;
+    std::string key;
+  };
+  bool value() {
+    if (!stack_.empty() && stack_.back().array) ++stack_.back().count;
+    return true;
+  }
+  bool push(bool array) {
+    stack_.push_back({array, 0, ""});
+    return true;
+  }
+  bool pop() {
+    stack_.pop_back();
+    return value();
+  }
+  std::vector<Frame> stack_;
+};
+
 }  // namespace
 
 const char* to_string(WheelLaw law) {
@@ -174,8 +220,13 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw ScenarioError(file + ": invalid JSON: " + e.what());
+  } catch (const json::exception& e) {
+    ErrorLocator where;
+    (void)json::sax_parse(text, &where);
+    const std::string at = where.path.empty() ? "" : where.path + ": ";
+    // Out-of-range numbers (1e999) are the only way JSON text spells a non-finite value.
+    const bool overflow = dynamic_cast<const json::out_of_range*>(&e) != nullptr;
+    throw ScenarioError(file + ": " + at + (overflow ? "must be finite: " : "invalid JSON: ") + e.what());
   }
   Scenario sc;
   sc.file = file;
