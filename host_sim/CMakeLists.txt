@@ -13,7 +13,8 @@ foreach(f ${_core_sources})
     set(_core_has_step ON)
   endif()
 endforeach()
-option(WMM_SIM_FIXED "build the fixed-point (SIL) backend of wmm-sim" ${_core_has_step})
+# Re-detected on every configure (INTERNAL), and visible to tests/sim.
+set(WMM_SIM_FIXED ${_core_has_step} CACHE INTERNAL "build the fixed-point (SIL) backend of wmm-sim")
 message(STATUS "wmm-sim: fixed backend ${WMM_SIM_FIXED}")
 
 add_library(wmm_sim STATIC

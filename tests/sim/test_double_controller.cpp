@@ -120,9 +120,10 @@ TEST(DoubleController, FrozenLawKeepsWheelEstimates) {
   }
 }
 
-// V1 = ½|E_E|² + ½·Σ γi·L̃i²; continuous-time V̇1 = −E_EᵀK·E_E. The discrete tick (held
-// outputs, Euler adaptation) may add O(T²) terms; this bound states how much per tick.
-constexpr double kV1RiseBound = 1e-12;
+// V1 = ½|E_E|² + ½·Σ γi·L̃i²; continuous-time V̇1 = −E_EᵀK·E_E < 0. Allowed per-tick rise:
+// rounding only — about 16 ulps of V1(0) ≈ 0.035 (the O(T²) terms of the discrete tick
+// are dominated by −T·E_EᵀK·E_E on this run and show no rise).
+constexpr double kV1RiseBound = 1e-15;
 
 double v1(const TraceRow& r, const Scenario& sc) {
   double v = 0.5 * (r.e[0] * r.e[0] + r.e[1] * r.e[1] + r.e[2] * r.e[2]);
