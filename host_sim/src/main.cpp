@@ -23,7 +23,7 @@ using namespace wmm::sim;
 namespace {
 
 struct RunArgs {
-  std::string scenario, out_dir, controller = default_backend(), record_inputs;
+  std::string scenario, out_dir, controller = default_backend(), record_inputs, wheel_law;
   int substeps = 10;
   bool quiet = false;
 };
@@ -47,7 +47,10 @@ void write_text(const fs::path& p, const std::string& text) {
 }
 
 int run_command(const RunArgs& a) {
-  const Scenario sc = load_scenario(a.scenario);
+  Scenario sc = load_scenario(a.scenario);
+  if (a.wheel_law == "paper") sc.wheel_law = WheelLaw::paper;
+  if (a.wheel_law == "pe") sc.wheel_law = WheelLaw::pe;
+  if (a.wheel_law == "frozen") sc.wheel_law = WheelLaw::frozen;
   auto backend = make_backend(a.controller, sc);
   if (a.substeps < 1) throw std::invalid_argument("--substeps must be >= 1");
 
@@ -115,8 +118,10 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out,-o", a.out_dir, "output folder (created if missing)")->required();
   run_cmd->add_option("--controller,-c", a.controller, "controller backend (default " + default_backend() + "):" + controllers);
   run_cmd->add_option("--substeps", a.substeps, "RK4 sub-steps per control tick (default 10)")->check(CLI::PositiveNumber);
+  run_cmd->add_option("--wheel-law", a.wheel_law, "override the scenario's adaptation.wheel_law")
+      ->check(CLI::IsMember({"paper", "pe", "frozen"}));
   run_cmd->add_option("--record-inputs", a.record_inputs,
-                      "also write the quantised controller inputs of every tick to this binary file (docs/core.md layout)");
+                      "also write the quantised controller inputs of every tick to this binary file (layout: wmm/sim/input_record.hpp)");
   run_cmd->add_flag("--quiet,-q", a.quiet, "no progress or file messages on stderr (the summary table still goes to stdout)");
   apply_run_option_hooks(*run_cmd, a.controller);
 
