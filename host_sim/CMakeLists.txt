@@ -1,7 +1,7 @@
 # Host simulator: plant, scenarios, reference controller, wmm-sim (issue 3).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 CONFIG QUIET)
+find_package(CLI11 CONFIG REQUIRED)
 
 # The fixed backend (SIL) needs the core's control tick; until control_core defines
 # Controller::step it stays out of the build and wmm-sim offers the double reference only.
@@ -21,10 +21,7 @@ add_library(wmm_sim STATIC
   src/scenario.cpp src/seam.cpp src/plant.cpp src/double_controller.cpp src/runner.cpp
   src/backends.cpp src/cli_hooks.cpp src/core_config.cpp)
 target_include_directories(wmm_sim PUBLIC include)
-target_link_libraries(wmm_sim PUBLIC wmm_core Eigen3::Eigen nlohmann_json::nlohmann_json)
-if(TARGET CLI11::CLI11)
-  target_link_libraries(wmm_sim PUBLIC CLI11::CLI11)
-endif()
+target_link_libraries(wmm_sim PUBLIC wmm_core Eigen3::Eigen nlohmann_json::nlohmann_json CLI11::CLI11)
 if(WMM_SIM_FIXED)
   target_sources(wmm_sim PRIVATE src/fixed_backend.cpp src/input_record.cpp)
   target_compile_definitions(wmm_sim PUBLIC WMM_SIM_HAVE_FIXED=1)

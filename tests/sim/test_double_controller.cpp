@@ -158,3 +158,49 @@ TEST(DoubleController, LyapunovV1NeverRisesWithExactEstimates) {
 
 }  // namespace
 }  // namespace wmm::sim
+
+namespace wmm::sim {
+namespace {
+
+// Platform law and adaptation of one tick against the spec's formulas worked by hand, with
+// inputs chosen so that most terms vanish (the Jacobian part is covered by the −K·E test).
+TEST(DoubleController, PlatformLawAndUpdatesByHand) {
+  Scenario sc = test::repo_scenario("paper-straight");
+  const double k1 = sc.k[0], k4 = sc.k[3], k5 = sc.k[4], k6 = sc.k[5], T = sc.period;
+  const double L = 0.195, D = L * std::sqrt(2.0) + L;  // L̂ all equal: D̂ = L̂(sin 3π/4 + sin π/4) + L̂
+  const Joints q{3 * pi / 4 + 0.05, -pi / 2, pi / 4 + 0.02};
+  // x̂_E, ŷ_E chained by hand.
+  const double x = L * (std::cos(q[0]) + std::cos(q[0] + q[1]) + std::cos(q[0] + q[1] + q[2]));
+  const double y = L * (std::sin(q[0]) + std::sin(q[0] + q[1]) + std::sin(q[0] + q[1] + q[2]));
+  const double e6 = 0.07, e1 = 0.002;  // θ1+θ2+θ3 − π/2
+  DoubleController ctl(sc);
+  // E_E = (e1, 0, 0), v_R = ω_R = 0: ω_E = 0, u = v_E = k1·e1, w = 0.
+  const TickOutput out = ctl.step({0, q, e1, 0.0, 0.0, 0.0, 0.0});
+  EXPECT_NEAR(out.e4, x, 1e-15);
+  EXPECT_NEAR(out.e5, y - D, 1e-15);
+  EXPECT_NEAR(out.e6, e6, 1e-15);
+  const double w_Pd = k5 * (y - D) * k1 * e1 + k6 * std::sin(e6);
+  const double v_Pd = D * w_Pd + k1 * e1 * std::cos(e6) + k4 * x;
+  EXPECT_NEAR(out.omega_P, w_Pd, 1e-15);
+  EXPECT_NEAR(out.v_P, v_Pd, 1e-15);
+  EXPECT_NEAR(out.omega_rw, (v_Pd + 0.11 * w_Pd) / 0.027, 1e-12);
+  EXPECT_NEAR(out.omega_lw, (v_Pd - 0.11 * w_Pd) / 0.027, 1e-12);
+  // The torch heading rate φ̇ = ω_E − ω_Pd is the sum of the joint rates (Ĵ's last row).
+  EXPECT_NEAR(out.theta_dot[0] + out.theta_dot[1] + out.theta_dot[2], -w_Pd, 1e-13);
+
+  // Updates, seen in the next tick's estimates: links (eq. 29) and paper wheel law (47, 48).
+  const TickOutput next = ctl.step({1, q, 0.0, 0.0, 0.0, 0.0, 0.0});
+  const double beta[3] = {q[1] + q[2], q[2], 0.0};
+  double Omega = w_Pd;
+  for (std::size_t i = 0; i < 3; ++i) {
+    Omega += out.theta_dot[i];
+    EXPECT_NEAR(next.L_hat[i], L + T / sc.gamma[i] * Omega * e1 * std::cos(beta[i]), 1e-15) << i;
+  }
+  const double a1 = 1 / 0.027 + T * sc.gamma_p[0] * x * v_Pd;
+  const double a2 = 0.11 / 0.027 + T * sc.gamma_p[1] * w_Pd * (e6 - x * D);
+  EXPECT_NEAR(next.r_hat, 1 / a1, 1e-15);
+  EXPECT_NEAR(next.b_hat, a2 / a1, 1e-15);
+}
+
+}  // namespace
+}  // namespace wmm::sim
