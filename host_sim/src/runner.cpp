@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "wmm/core/interface.hpp"
 #include "wmm/sim/plant.hpp"
 #include "wmm/sim/seam.hpp"
 
@@ -24,6 +25,21 @@ const std::array<const char*, 34>& trace_columns() {
       "theta1",    "theta2",      "theta3",      "theta1_dot_cmd", "theta2_dot_cmd", "theta3_dot_cmd",
       "v_P_cmd",   "omega_P_cmd", "omega_rw_cmd", "omega_lw_cmd", "v_R",         "omega_R",      "flags"};
   return names;
+}
+
+std::string flag_name(unsigned bit) {
+  using namespace wmm::core;
+  switch (bit < 32 ? 1u << bit : 0u) {
+    case kFlagSaturated: return "saturated";
+    case kFlagSingularityGuard: return "singularity_guard";
+    case kFlagLinkProjected: return "link_projected";
+    case kFlagWheelProjected: return "wheel_projected";
+    case kFlagJointRateLimited: return "joint_rate_limited";
+    case kFlagWheelRateLimited: return "wheel_rate_limited";
+    case kFlagPeSkipped: return "pe_skipped";
+    case kFlagConfigInvalid: return "config_invalid";
+    default: return "bit" + std::to_string(bit);
+  }
 }
 
 Summary run(const Scenario& sc, ControllerBackend& backend, const RunOptions& options) {
@@ -102,6 +118,7 @@ Summary run(const Scenario& sc, ControllerBackend& backend, const RunOptions& op
       settled_since = t;
     }
     if (out.flags != 0) ++sum.flagged_ticks;
+    for (unsigned b = 0; b < 32; ++b) sum.flag_ticks[b] += (out.flags >> b) & 1u;
     sum.L_hat = out.L_hat;
     sum.r_hat = out.r_hat;
     sum.b_hat = out.b_hat;
@@ -176,6 +193,10 @@ std::string summary_json(const Summary& s) {
   j["estimates"] = {{"L_hat", s.L_hat},  {"L_true", s.L_true}, {"r_hat", s.r_hat},
                     {"r_true", s.r_true}, {"b_hat", s.b_hat},   {"b_true", s.b_true}};
   j["flagged_ticks"] = s.flagged_ticks;
+  j["flag_ticks"] = nlohmann::ordered_json::object();
+  for (unsigned b = 0; b < 32; ++b) {
+    if (s.flag_ticks[b]) j["flag_ticks"][flag_name(b)] = s.flag_ticks[b];
+  }
   return j.dump(2) + "\n";
 }
 
@@ -212,7 +233,13 @@ std::string summary_table(const Summary& s) {
   est("L3", s.L_hat[2], s.L_true[2]);
   est("r", s.r_hat, s.r_true);
   est("b", s.b_hat, s.b_true);
-  if (s.flagged_ticks) o << "ticks with controller flags: " << s.flagged_ticks << "\n";
+  if (s.flagged_ticks) {
+    o << "controller flags (ticks):";
+    for (unsigned b = 0; b < 32; ++b) {
+      if (s.flag_ticks[b]) o << " " << flag_name(b) << " " << s.flag_ticks[b];
+    }
+    o << "\n";
+  }
   return o.str();
 }
 

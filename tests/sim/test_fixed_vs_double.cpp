@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <vector>
 
 #include "sim_test_util.hpp"
@@ -134,6 +135,33 @@ TEST(InputRecord, CliRecordHoldsTheQuantisedInputsOfEveryTick) {
   EXPECT_EQ(k, inputs.size());
   EXPECT_EQ(mismatches, 0u);
   EXPECT_EQ(inputs[0].v_R, to_fixed<core::Speed>(0.0075, "v_R"));
+}
+
+}  // namespace
+}  // namespace wmm::sim
+
+namespace wmm::sim {
+namespace {
+
+// The pe update is skipped on the first tick and where the reference changes (spec 4b step 1):
+// on the corner that is k = 0 and the two junctions; the summary counts them per flag.
+TEST(FixedVsDouble, PeSkipsAreFlaggedAtStartAndJunctions) {
+  Scenario sc = test::repo_scenario("corner");
+  sc.wheel_law = WheelLaw::pe;
+  FixedBackend fixed(sc);
+  std::vector<double> skipped_at;
+  RunOptions opt;
+  opt.on_row = [&](const TraceRow& r) {
+    if (r.flags & core::kFlagPeSkipped) skipped_at.push_back(r.t);
+  };
+  const Summary s = run(sc, fixed, opt);
+  ASSERT_EQ(skipped_at.size(), 3u);
+  EXPECT_EQ(skipped_at[0], 0.0);
+  EXPECT_NEAR(skipped_at[1], 0.15 / 0.0075, 0.01);                           // line → arc
+  EXPECT_NEAR(skipped_at[2], (0.15 + 0.05 * std::numbers::pi / 2) / 0.0075, 0.01);  // arc → line
+  EXPECT_EQ(s.flag_ticks[6], 3u);
+  EXPECT_EQ(flag_name(6), "pe_skipped");
+  EXPECT_EQ(s.flagged_ticks, 3u);
 }
 
 }  // namespace

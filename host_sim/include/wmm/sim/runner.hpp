@@ -44,8 +44,12 @@ struct Summary {
   std::optional<double> settling_time;
   std::array<double, 3> L_hat{}, L_true{};
   double r_hat = 0, r_true = 0, b_hat = 0, b_true = 0;
-  std::uint32_t flagged_ticks = 0;  // ticks with any flag set
+  std::uint32_t flagged_ticks = 0;              // ticks with any flag set
+  std::array<std::uint32_t, 32> flag_ticks{};  // ticks with flag bit i set (wmm::core::Flag)
 };
+
+// Name of a wmm::core::Flag bit ("bit<i>" for bits the core does not define).
+[[nodiscard]] std::string flag_name(unsigned bit);
 
 inline constexpr double kSettleSeam = 1e-4;     // m, |e1| and |e2|
 inline constexpr double kSettleHeading = 1e-3;  // rad, |e3|
