@@ -11,7 +11,7 @@ constexpr bool positive(T x) {
 }  // namespace
 
 ConfigError validate(const Config& c) {
-  if (!(c.period > Period::zero() && c.period <= Period::from(0.5))) return ConfigError::kPeriod;
+  if (!(c.period >= Period::from(1.0 / 1024.0) && c.period <= Period::from(0.5))) return ConfigError::kPeriod;
   for (const Gain k : c.k14) {
     if (!positive(k)) return ConfigError::kGainK;
   }
@@ -20,17 +20,20 @@ ConfigError validate(const Config& c) {
   for (const Gamma g : c.gamma) {
     if (!(g > Gamma::from(1.0 / 16.0))) return ConfigError::kGamma;
   }
-  for (const GammaP g : c.gamma_p) {
-    // T·γP < 2048 with T ≤ 0.5 s holds for γP < 4096; check the product exactly.
-    if (!positive(g) || std::int64_t{g.raw()} * c.period.raw() >= (std::int64_t{2048} << 46)) {
-      return ConfigError::kGammaP;
-    }
+  // T·γP1 < 2048 s and T·γP2 < 8 s (their formats), checked on the exact Q46 product.
+  const std::int64_t tg1 = std::int64_t{c.gamma_p[0].raw()} * c.period.raw();
+  const std::int64_t tg2 = std::int64_t{c.gamma_p[1].raw()} * c.period.raw();
+  if (!positive(c.gamma_p[0]) || !positive(c.gamma_p[1]) || tg1 >= (std::int64_t{2048} << 46) ||
+      tg2 >= (std::int64_t{8} << 46)) {
+    return ConfigError::kGammaP;
   }
   if (c.wheel_law != WheelLaw::paper && c.wheel_law != WheelLaw::pe && c.wheel_law != WheelLaw::frozen) {
     return ConfigError::kWheelLaw;
   }
-  // τ > T compared at Q30 (τ is Q24, T is Q30), and τ < 128 s by its format.
-  if (!(std::int64_t{c.pe.tau.raw()} << 6 > std::int64_t{c.period.raw()})) return ConfigError::kPeTau;
+  // τ > T compared at Q30 (τ is Q24, T is Q30), and τ > 1/64 s so that 1/τ fits its format.
+  if (!(std::int64_t{c.pe.tau.raw()} << 6 > std::int64_t{c.period.raw()}) || !(c.pe.tau > TimeConstant::from(1.0 / 64.0))) {
+    return ConfigError::kPeTau;
+  }
   if (!positive(c.pe.v_n)) return ConfigError::kPeVn;
   // 0 < λT < 1 (Q24·Q30 = Q54).
   if (!positive(c.pe.lambda) || std::int64_t{c.pe.lambda.raw()} * c.period.raw() >= (std::int64_t{1} << 54)) {
