@@ -31,6 +31,18 @@ target_link_libraries(wmm_sim PRIVATE wmm_warnings)
 add_executable(wmm-sim src/main.cpp)
 target_link_libraries(wmm-sim PRIVATE wmm_sim wmm_warnings)
 
+# The paper scenario's recorded controller inputs, for the ARM bit-identity test
+# (point WMM_CORE_REPLAY_INPUTS of the m3/m4 presets at this file).
+if(WMM_SIM_FIXED)
+  set(paper_replay ${CMAKE_CURRENT_BINARY_DIR}/paper-straight.replay.bin)
+  add_custom_command(OUTPUT ${paper_replay}
+    COMMAND wmm-sim run ${CMAKE_SOURCE_DIR}/scenarios/paper-straight.json --out ${CMAKE_CURRENT_BINARY_DIR}/paper-straight
+            --controller fixed --quiet --record-inputs ${paper_replay} > ${CMAKE_CURRENT_BINARY_DIR}/paper-straight.txt
+    DEPENDS wmm-sim ${CMAKE_SOURCE_DIR}/scenarios/paper-straight.json
+    COMMENT "Recording the paper scenario's controller inputs")
+  add_custom_target(wmm_sim_paper_replay ALL DEPENDS ${paper_replay})
+endif()
+
 # Processor-in-the-loop bridge, its own folder and owner (issue 4).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/pil/CMakeLists.txt)
   add_subdirectory(pil)

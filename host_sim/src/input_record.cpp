@@ -1,72 +1,72 @@
 #include "wmm/sim/input_record.hpp"
 
 #include <array>
-#include <cstring>
 #include <stdexcept>
 
+#include "wmm/core/record.hpp"
 #include "wmm/sim/core_config.hpp"
 
 namespace wmm::sim {
 namespace {
 
-void put_u32(std::ofstream& o, std::uint32_t v) {
-  const char b[4] = {static_cast<char>(v & 0xff), static_cast<char>((v >> 8) & 0xff),
-                     static_cast<char>((v >> 16) & 0xff), static_cast<char>((v >> 24) & 0xff)};
-  o.write(b, 4);
+namespace rec = core::record;
+
+void put(std::ofstream& o, std::int32_t w) {
+  unsigned char b[4];
+  rec::put_word(b, w);
+  o.write(reinterpret_cast<const char*>(b), 4);
 }
 
-std::uint32_t get_u32(const unsigned char* b) {
-  return std::uint32_t{b[0]} | std::uint32_t{b[1]} << 8 | std::uint32_t{b[2]} << 16 | std::uint32_t{b[3]} << 24;
+template <std::size_t N>
+std::array<std::int32_t, N> get(std::ifstream& in, const std::string& path, const char* what) {
+  std::array<unsigned char, 4 * N> b{};
+  in.read(reinterpret_cast<char*>(b.data()), static_cast<std::streamsize>(b.size()));
+  if (!in) throw std::runtime_error(path + ": truncated " + what);
+  std::array<std::int32_t, N> w{};
+  for (std::size_t i = 0; i < N; ++i) w[i] = rec::word_at(b.data() + 4 * i);
+  return w;
 }
 
 }  // namespace
 
-InputRecorder::InputRecorder(const std::string& path, const Scenario&) : path_(path) {
+InputRecorder::InputRecorder(const std::string& path, const Scenario& sc) : path_(path) {
+  const rec::ConfigWords config = rec::encode(core_config(sc));
   out_.open(path, std::ios::binary | std::ios::trunc);
   if (!out_) throw std::runtime_error(path + ": cannot open for writing");
-  out_.write(kInputRecordMagic, 8);
-  put_u32(out_, 0);  // count, patched by close()
-  put_u32(out_, kInputRecordSize);
+  put(out_, static_cast<std::int32_t>(rec::kMagic));
+  put(out_, static_cast<std::int32_t>(rec::kVersion));
+  put(out_, static_cast<std::int32_t>(rec::kConfigWords));
+  put(out_, 0);  // tick count, patched by close()
+  for (std::int32_t w : config) put(out_, w);
 }
 
 void InputRecorder::write(const TickInput& in) {
-  const core::Inputs q = quantize_inputs(in);
-  for (const auto& a : q.theta) put_u32(out_, static_cast<std::uint32_t>(a.raw()));
-  for (std::int32_t w : {q.e1.raw(), q.e2.raw(), q.e3.raw(), q.v_R.raw(), q.omega_R.raw()}) {
-    put_u32(out_, static_cast<std::uint32_t>(w));
-  }
+  for (std::int32_t w : rec::encode(quantize_inputs(in))) put(out_, w);
   ++count_;
 }
 
 void InputRecorder::close() {
-  out_.seekp(8);
-  put_u32(out_, count_);
+  out_.seekp(3 * 4);
+  put(out_, static_cast<std::int32_t>(count_));
   out_.close();
   if (!out_) throw std::runtime_error(path_ + ": write failed");
 }
 
-std::vector<core::Inputs> read_input_record(const std::string& path) {
+InputRecord read_input_record(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open");
-  std::array<unsigned char, 16> head{};
-  in.read(reinterpret_cast<char*>(head.data()), 16);
-  if (!in || std::memcmp(head.data(), kInputRecordMagic, 8) != 0) throw std::runtime_error(path + ": not an input record");
-  const std::uint32_t count = get_u32(head.data() + 8), size = get_u32(head.data() + 12);
-  if (size != kInputRecordSize) throw std::runtime_error(path + ": unexpected record size " + std::to_string(size));
-  std::vector<core::Inputs> out(count);
-  for (auto& q : out) {
-    std::array<unsigned char, kInputRecordSize> r{};
-    in.read(reinterpret_cast<char*>(r.data()), r.size());
-    if (!in) throw std::runtime_error(path + ": truncated");
-    const auto w = [&r](std::size_t i) { return static_cast<std::int32_t>(get_u32(r.data() + 4 * i)); };
-    for (std::size_t i = 0; i < 3; ++i) q.theta[i] = core::Angle::from_raw(w(i));
-    q.e1 = core::SeamError::from_raw(w(3));
-    q.e2 = core::SeamError::from_raw(w(4));
-    q.e3 = core::Angle::from_raw(w(5));
-    q.v_R = core::Speed::from_raw(w(6));
-    q.omega_R = core::Rate::from_raw(w(7));
+  const auto head = get<rec::kHeaderWords>(in, path, "header");
+  if (static_cast<std::uint32_t>(head[0]) != rec::kMagic) throw std::runtime_error(path + ": not a replay file");
+  if (static_cast<std::uint32_t>(head[1]) != rec::kVersion) throw std::runtime_error(path + ": unknown version");
+  if (static_cast<std::size_t>(head[2]) != rec::kConfigWords) throw std::runtime_error(path + ": unexpected config size");
+  if (head[3] < 0) throw std::runtime_error(path + ": negative tick count");
+  InputRecord r;
+  if (!rec::decode(get<rec::kConfigWords>(in, path, "config"), r.config)) {
+    throw std::runtime_error(path + ": invalid config words");
   }
-  return out;
+  r.inputs.reserve(static_cast<std::size_t>(head[3]));
+  for (std::int32_t k = 0; k < head[3]; ++k) r.inputs.push_back(rec::decode(get<rec::kInputWords>(in, path, "inputs")));
+  return r;
 }
 
 }  // namespace wmm::sim

@@ -121,7 +121,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--wheel-law", a.wheel_law, "override the scenario's adaptation.wheel_law")
       ->check(CLI::IsMember({"paper", "pe", "frozen"}));
   run_cmd->add_option("--record-inputs", a.record_inputs,
-                      "also write the quantised controller inputs of every tick to this binary file (layout: wmm/sim/input_record.hpp)");
+                      "also write the quantised controller inputs of every tick to this binary file (the core replay format, wmm/core/record.hpp)");
   run_cmd->add_flag("--quiet,-q", a.quiet, "no progress or file messages on stderr (the summary table still goes to stdout)");
   apply_run_option_hooks(*run_cmd, a.controller);
 

@@ -10,4 +10,9 @@ target_compile_definitions(sim_tests PRIVATE
   WMM_SIM_EXE="$<TARGET_FILE:wmm-sim>"
   WMM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 add_dependencies(sim_tests wmm-sim)
+# The core's replay program (tests/core), if built: SIL words must equal a replay of the record.
+if(TARGET core_replay)
+  target_compile_definitions(sim_tests PRIVATE WMM_CORE_REPLAY_EXE="$<TARGET_FILE:core_replay>")
+  add_dependencies(sim_tests core_replay)
+endif()
 gtest_discover_tests(sim_tests TEST_PREFIX "sim." DISCOVERY_TIMEOUT 30)

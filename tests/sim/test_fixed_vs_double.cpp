@@ -118,7 +118,8 @@ TEST(InputRecord, CliRecordHoldsTheQuantisedInputsOfEveryTick) {
                                            " --controller fixed --quiet --record-inputs " + rec.string(),
                                        output, dir);
   ASSERT_EQ(status, 0) << output;
-  const auto inputs = read_input_record(rec.string());
+  const InputRecord record = read_input_record(rec.string());
+  const auto& inputs = record.inputs;
   ASSERT_EQ(inputs.size(), 1201u);
   // Re-run in-process and compare every word with quantize_inputs of the same tick.
   const Scenario sc = test::repo_scenario("slow-tick");
@@ -135,6 +136,11 @@ TEST(InputRecord, CliRecordHoldsTheQuantisedInputsOfEveryTick) {
   EXPECT_EQ(k, inputs.size());
   EXPECT_EQ(mismatches, 0u);
   EXPECT_EQ(inputs[0].v_R, to_fixed<core::Speed>(0.0075, "v_R"));
+  // The Config words are the scenario's, so a replay computes what SIL computed.
+  EXPECT_EQ(record.config.period, to_fixed<core::Period>(0.05, "T"));
+  EXPECT_EQ(record.config.k5, core_config(sc).k5);
+  EXPECT_EQ(record.config.initial.a1, core_config(sc).initial.a1);
+  EXPECT_EQ(record.config.wheel_law, core::WheelLaw::paper);
 }
 
 }  // namespace
@@ -166,3 +172,54 @@ TEST(FixedVsDouble, PeSkipsAreFlaggedAtStartAndJunctions) {
 
 }  // namespace
 }  // namespace wmm::sim
+
+#ifdef WMM_CORE_REPLAY_EXE
+namespace wmm::sim {
+namespace {
+
+// The core's replay program, fed the record of a closed-loop SIL run, must print exactly the
+// raw output words SIL saw, tick for tick (what the ARM identity test then extends to QEMU).
+TEST(InputRecord, CoreReplayReproducesSilWordForWord) {
+  for (const char* name : {"paper-straight", "paper-straight-pe"}) {
+    const fs::path dir = test::scratch(std::string("replay_") + name);
+    const fs::path rec = dir / "inputs.bin";
+    std::string output;
+    ASSERT_EQ(test::run_wmm_sim("run " + test::scenario_path(name) + " --out " + (dir / "out").string() +
+                                    " --quiet --record-inputs " + rec.string(),
+                                output, dir),
+              0)
+        << output;
+    const std::string replay_out = (dir / "replay.txt").string();
+    ASSERT_EQ(std::system((std::string(WMM_CORE_REPLAY_EXE) + " " + rec.string() + " > " + replay_out).c_str()), 0);
+
+    const Scenario sc = test::repo_scenario(name);
+    FixedBackend fixed(sc);
+    std::ifstream replay(replay_out);
+    std::size_t ticks = 0, mismatches = 0;
+    RunOptions opt;
+    opt.on_tick = [&](const TickInput&, const TickOutput& out) {
+      const RawOutputs& r = *out.raw;
+      std::ostringstream want;
+      want << ticks;
+      for (std::int32_t w : {r.theta_dot[0], r.theta_dot[1], r.theta_dot[2], r.v_P, r.omega_P, r.omega_rw,
+                             r.omega_lw, r.e4, r.e5, r.e6, r.links[0], r.links[1], r.links[2], r.a1, r.a2}) {
+        want << ' ' << w;
+      }
+      want << ' ' << r.flags << ' ' << r.saturations;
+      std::string line;
+      std::getline(replay, line);
+      if (line != want.str() && mismatches++ == 0) ADD_FAILURE() << name << " tick " << ticks << ":\n" << line << "\n" << want.str();
+      ++ticks;
+    };
+    (void)run(sc, fixed, opt);
+    std::string end;
+    std::getline(replay, end);
+    EXPECT_EQ(end.rfind("end ticks " + std::to_string(ticks), 0), 0u) << end;
+    EXPECT_EQ(mismatches, 0u) << name;
+    std::printf("%s: core_replay matches SIL on all %zu ticks\n", name, ticks);
+  }
+}
+
+}  // namespace
+}  // namespace wmm::sim
+#endif

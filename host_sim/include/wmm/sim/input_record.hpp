@@ -1,9 +1,8 @@
 #pragma once
-// Binary record of the quantised controller inputs of every tick, for replaying a run on
-// the target (ARM bit-identity test). Layout (all little-endian):
-//   header: 8 bytes magic "WMMINP1\0", uint32 record count, uint32 record size (32)
-//   record: int32 raw words theta1, theta2, theta3, e1, e2, e3, v_R, omega_R (core::Inputs order)
-// PROVISIONAL until docs/core.md (branch core) defines the layout; then this follows it.
+// Replay file of a simulated run, in the core's record format (wmm/core/record.hpp, docs/core.md
+// "Replay file"): header (magic, version, config word count, tick count), the scenario's core
+// Config as raw words, then every tick's quantised Inputs as raw words, all little-endian. The
+// core's replay program runs it on host and Cortex-M for the bit-identity test.
 #include <cstdint>
 #include <fstream>
 #include <string>
@@ -15,14 +14,11 @@
 
 namespace wmm::sim {
 
-inline constexpr char kInputRecordMagic[8] = {'W', 'M', 'M', 'I', 'N', 'P', '1', '\0'};
-inline constexpr std::uint32_t kInputRecordSize = 32;
-
 class InputRecorder {
  public:
-  InputRecorder(const std::string& path, const Scenario& sc);
-  void write(const TickInput& in);  // quantises with quantize_inputs()
-  void close();                     // writes the count; throws on a write failure
+  InputRecorder(const std::string& path, const Scenario& sc);  // writes the header and Config
+  void write(const TickInput& in);                             // quantises with quantize_inputs()
+  void close();                                                // writes the tick count; throws on failure
 
  private:
   std::ofstream out_;
@@ -30,7 +26,12 @@ class InputRecorder {
   std::uint32_t count_ = 0;
 };
 
-// Reads a record file back (for tests and replay tools); throws std::runtime_error.
-[[nodiscard]] std::vector<core::Inputs> read_input_record(const std::string& path);
+struct InputRecord {
+  core::Config config;
+  std::vector<core::Inputs> inputs;
+};
+
+// Reads a replay file back (tests, tools); throws std::runtime_error naming the problem.
+[[nodiscard]] InputRecord read_input_record(const std::string& path);
 
 }  // namespace wmm::sim
