@@ -1,0 +1,274 @@
+#pragma once
+// Message payloads of the wire format (PIL link now, telemetry logs later). Every quantity the
+// core sees travels as its raw fixed-point word, so both ends hold identical bits.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include "wmm/core/controller.hpp"
+#include "wmm/wire/bytes.hpp"
+
+namespace wmm::wire {
+
+constexpr std::uint8_t kWireVersion = 1;
+
+enum class MsgType : std::uint8_t {
+  hello = 1,     // firmware → host: build id, "ready" (configured = 0) or "configured" (= 1)
+  config = 2,    // host → firmware: core::Config raw words
+  sensor = 3,    // host → firmware (PIL) or sensor log: one tick's inputs
+  actuator = 4,  // firmware → host (PIL) or actuator log: one tick's outputs
+  error = 5,     // either way: a detected fault of the link or the firmware
+};
+
+// Bits of SensorFrame::valid.
+enum SensorValid : std::uint8_t {
+  kValidSeam = 1u << 0,      // e1, e2, e3 came from a seam sensor lock
+  kValidJoints = 1u << 1,    // joint angles read back from the servos
+  kValidEncoders = 1u << 2,  // wheel encoder counts are current
+  kValidAll = kValidSeam | kValidJoints | kValidEncoders,
+};
+
+struct Hello {
+  std::array<char, 16> build_id{};  // NUL-padded, e.g. "wmm-qemu 0.1.0"
+  std::uint8_t configured = 0;
+  std::uint8_t state = 0;            // supervisor state (firmware/supervisor.hpp)
+  friend bool operator==(const Hello&, const Hello&) = default;
+};
+
+struct SensorFrame {
+  std::uint32_t tick = 0;
+  std::array<std::int32_t, 3> theta{};         // core::Angle raw
+  std::array<std::int32_t, 2> wheel_counts{};  // right, left encoder counts (extended, 32 bit)
+  std::int32_t e1 = 0, e2 = 0, e3 = 0;         // SeamError, SeamError, Angle raw
+  std::uint8_t valid = 0;                      // SensorValid bits
+  std::int32_t v_R = 0, omega_R = 0;           // Speed, Rate raw
+  friend bool operator==(const SensorFrame&, const SensorFrame&) = default;
+};
+
+// Bits of ActuatorFrame::fw_flags (firmware-side events, next to the core's Outputs::flags).
+enum FirmwareFlag : std::uint32_t {
+  kFwTorchOn = 1u << 0,
+  kFwWheelsBraked = 1u << 1,
+  kFwServosHolding = 1u << 2,
+  kFwOverrun = 1u << 3,        // this tick started late or ran long
+  kFwSensorInvalid = 1u << 4,  // a required sensor was invalid this tick
+  kFwLinkError = 1u << 5,      // a link error was detected since the last actuator frame
+};
+
+struct ActuatorFrame {
+  std::uint32_t tick = 0;
+  std::array<std::int32_t, 3> theta_dot{};  // Rate raw
+  std::int32_t omega_rw = 0, omega_lw = 0;  // WheelRate raw (inner wheel loop set-points)
+  std::int32_t v_P = 0, omega_P = 0;        // Speed, Rate raw
+  std::uint8_t state = 0;                   // supervisor state
+  std::uint32_t core_flags = 0, saturations = 0, fw_flags = 0;
+  std::array<std::int32_t, 3> links{};      // Length raw, estimates used this tick
+  std::int32_t a1 = 0, a2 = 0;              // InvLength, Ratio raw
+  std::int32_t e4 = 0, e5 = 0, e6 = 0;      // Length, Length, Angle raw
+  friend bool operator==(const ActuatorFrame&, const ActuatorFrame&) = default;
+};
+
+enum class ErrorCode : std::uint8_t {
+  none = 0,
+  sequence_gap = 1,        // detail: frames lost; expected/got sequence numbers
+  sequence_duplicate = 2,  // a frame came twice
+  corrupted = 3,           // detail: decoder errors (CRC, COBS, length, ...) since last report
+  bad_config = 4,          // detail: index of the offending field
+  unexpected_type = 5,     // detail: the message type
+  overrun = 6,             // detail: overrun count
+  fault = 7,               // supervisor entered fault; detail: its cause
+};
+
+struct ErrorReport {
+  ErrorCode code = ErrorCode::none;
+  std::uint16_t expected_seq = 0, got_seq = 0;
+  std::uint32_t detail = 0;
+  friend bool operator==(const ErrorReport&, const ErrorReport&) = default;
+};
+
+// Payload sizes; the decoder rejects a frame whose payload does not match its type.
+constexpr std::size_t kHelloSize = 18;
+constexpr std::size_t kConfigSize = 27 * 4 + 2;
+constexpr std::size_t kSensorSize = 45;
+constexpr std::size_t kActuatorSize = 77;
+constexpr std::size_t kErrorSize = 9;
+constexpr std::size_t kMaxPayload = kConfigSize;
+
+// Payload size of a known type, 0 for an unknown one.
+constexpr std::size_t payload_size(std::uint8_t type) {
+  switch (static_cast<MsgType>(type)) {
+    case MsgType::hello: return kHelloSize;
+    case MsgType::config: return kConfigSize;
+    case MsgType::sensor: return kSensorSize;
+    case MsgType::actuator: return kActuatorSize;
+    case MsgType::error: return kErrorSize;
+  }
+  return 0;
+}
+
+// --- packing: fixed-size payloads; unpack is false unless exactly the size was read -----
+
+constexpr void pack(ByteWriter& w, const Hello& m) {
+  for (char c : m.build_id) w.u8(static_cast<std::uint8_t>(c));
+  w.u8(m.configured);
+  w.u8(m.state);
+}
+constexpr bool unpack(ByteReader& r, Hello& m) {
+  for (char& c : m.build_id) c = static_cast<char>(r.u8());
+  m.configured = r.u8();
+  m.state = r.u8();
+  return r.exact();
+}
+
+constexpr void pack(ByteWriter& w, const SensorFrame& m) {
+  w.u32(m.tick);
+  for (auto v : m.theta) w.i32(v);
+  for (auto v : m.wheel_counts) w.i32(v);
+  w.i32(m.e1);
+  w.i32(m.e2);
+  w.i32(m.e3);
+  w.u8(m.valid);
+  w.i32(m.v_R);
+  w.i32(m.omega_R);
+}
+constexpr bool unpack(ByteReader& r, SensorFrame& m) {
+  m.tick = r.u32();
+  for (auto& v : m.theta) v = r.i32();
+  for (auto& v : m.wheel_counts) v = r.i32();
+  m.e1 = r.i32();
+  m.e2 = r.i32();
+  m.e3 = r.i32();
+  m.valid = r.u8();
+  m.v_R = r.i32();
+  m.omega_R = r.i32();
+  return r.exact();
+}
+
+constexpr void pack(ByteWriter& w, const ActuatorFrame& m) {
+  w.u32(m.tick);
+  for (auto v : m.theta_dot) w.i32(v);
+  w.i32(m.omega_rw);
+  w.i32(m.omega_lw);
+  w.i32(m.v_P);
+  w.i32(m.omega_P);
+  w.u8(m.state);
+  w.u32(m.core_flags);
+  w.u32(m.saturations);
+  w.u32(m.fw_flags);
+  for (auto v : m.links) w.i32(v);
+  w.i32(m.a1);
+  w.i32(m.a2);
+  w.i32(m.e4);
+  w.i32(m.e5);
+  w.i32(m.e6);
+}
+constexpr bool unpack(ByteReader& r, ActuatorFrame& m) {
+  m.tick = r.u32();
+  for (auto& v : m.theta_dot) v = r.i32();
+  m.omega_rw = r.i32();
+  m.omega_lw = r.i32();
+  m.v_P = r.i32();
+  m.omega_P = r.i32();
+  m.state = r.u8();
+  m.core_flags = r.u32();
+  m.saturations = r.u32();
+  m.fw_flags = r.u32();
+  for (auto& v : m.links) v = r.i32();
+  m.a1 = r.i32();
+  m.a2 = r.i32();
+  m.e4 = r.i32();
+  m.e5 = r.i32();
+  m.e6 = r.i32();
+  return r.exact();
+}
+
+constexpr void pack(ByteWriter& w, const ErrorReport& m) {
+  w.u8(static_cast<std::uint8_t>(m.code));
+  w.u16(m.expected_seq);
+  w.u16(m.got_seq);
+  w.u32(m.detail);
+}
+constexpr bool unpack(ByteReader& r, ErrorReport& m) {
+  m.code = static_cast<ErrorCode>(r.u8());
+  m.expected_seq = r.u16();
+  m.got_seq = r.u16();
+  m.detail = r.u32();
+  return r.exact();
+}
+
+// core::Config: 27 raw words, then wheel law and robustness switches (one byte each).
+namespace detail {
+template <class T>
+constexpr void word(ByteReader& r, T& x) {
+  x = T::from_raw(r.i32());
+}
+}  // namespace detail
+
+constexpr void pack(ByteWriter& w, const core::Config& c) {
+  w.i32(c.period.raw());
+  for (auto k : c.k14) w.i32(k.raw());
+  w.i32(c.k5.raw());
+  w.i32(c.k6.raw());
+  for (auto g : c.gamma) w.i32(g.raw());
+  for (auto g : c.gamma_p) w.i32(g.raw());
+  w.i32(c.pe.tau.raw());
+  w.i32(c.pe.v_n.raw());
+  w.i32(c.pe.lambda.raw());
+  w.i32(c.pe.lo.raw());
+  w.i32(c.pe.hi.raw());
+  const core::Robustness& b = c.robustness;
+  w.i32(b.link_min.raw());
+  w.i32(b.link_max.raw());
+  w.i32(b.sin_theta2_min.raw());
+  w.i32(b.joint_rate_max.raw());
+  w.i32(b.wheel_rate_max.raw());
+  for (auto l : c.initial.links) w.i32(l.raw());
+  w.i32(c.initial.a1.raw());
+  w.i32(c.initial.a2.raw());
+  w.u8(static_cast<std::uint8_t>(c.wheel_law));
+  w.u8(static_cast<std::uint8_t>((b.project_links ? 1u : 0u) | (b.singularity_guard ? 2u : 0u) |
+                                 (b.limit_joint_rates ? 4u : 0u) | (b.limit_wheel_rates ? 8u : 0u)));
+}
+// False on a wrong size, an unknown wheel law or unknown switch bits.
+constexpr bool unpack(ByteReader& r, core::Config& c) {
+  using detail::word;
+  word(r, c.period);
+  for (auto& k : c.k14) word(r, k);
+  word(r, c.k5);
+  word(r, c.k6);
+  for (auto& g : c.gamma) word(r, g);
+  for (auto& g : c.gamma_p) word(r, g);
+  word(r, c.pe.tau);
+  word(r, c.pe.v_n);
+  word(r, c.pe.lambda);
+  word(r, c.pe.lo);
+  word(r, c.pe.hi);
+  core::Robustness& b = c.robustness;
+  word(r, b.link_min);
+  word(r, b.link_max);
+  word(r, b.sin_theta2_min);
+  word(r, b.joint_rate_max);
+  word(r, b.wheel_rate_max);
+  for (auto& l : c.initial.links) word(r, l);
+  word(r, c.initial.a1);
+  word(r, c.initial.a2);
+  const std::uint8_t law = r.u8();
+  const std::uint8_t sw = r.u8();
+  if (law > static_cast<std::uint8_t>(core::WheelLaw::frozen) || (sw & ~0x0Fu) != 0u) return false;
+  c.wheel_law = static_cast<core::WheelLaw>(law);
+  b.project_links = (sw & 1u) != 0u;
+  b.singularity_guard = (sw & 2u) != 0u;
+  b.limit_joint_rates = (sw & 4u) != 0u;
+  b.limit_wheel_rates = (sw & 8u) != 0u;
+  return r.exact();
+}
+
+template <class M>
+constexpr MsgType type_of();
+template <> constexpr MsgType type_of<Hello>() { return MsgType::hello; }
+template <> constexpr MsgType type_of<core::Config>() { return MsgType::config; }
+template <> constexpr MsgType type_of<SensorFrame>() { return MsgType::sensor; }
+template <> constexpr MsgType type_of<ActuatorFrame>() { return MsgType::actuator; }
+template <> constexpr MsgType type_of<ErrorReport>() { return MsgType::error; }
+
+}  // namespace wmm::wire
