@@ -22,6 +22,7 @@ add_subdirectory(control_core)
 if(WMM_TARGET STREQUAL "host")
   find_package(GTest REQUIRED)
   add_subdirectory(hal)
+  add_subdirectory(firmware)  # its portable logic only, for tests/firmware
   add_subdirectory(host_sim)
   add_subdirectory(tests)
 else()

@@ -1,3 +1,14 @@
+# Firmware: portable application logic (built for host tests too) and, on ARM, the start-up
+# runtime and the two images.
+add_library(wmm_fw STATIC src/supervisor.cpp)
+target_include_directories(wmm_fw PUBLIC include)
+target_link_libraries(wmm_fw PUBLIC wmm_hal wmm_core)
+wmm_strict(wmm_fw)
+
+if(WMM_TARGET STREQUAL "host")
+  return()
+endif()
+
 # Start-up and runtime shared by every ARM image (firmware, on-target tests, benchmarks).
 add_library(wmm_rt STATIC rt/startup.cpp)
 target_include_directories(wmm_rt PUBLIC rt)
@@ -10,3 +21,47 @@ set_source_files_properties(rt/startup.cpp PROPERTIES COMPILE_OPTIONS -Wno-pedan
 add_library(wmm_semihost OBJECT rt/semihosting.cpp)
 target_include_directories(wmm_semihost PUBLIC rt)
 wmm_strict(wmm_semihost)
+
+# The images need the core's control tick; until control_core defines Controller::step they
+# stay out of the build (the same test the simulator's fixed backend uses).
+file(GLOB _core_sources ${CMAKE_SOURCE_DIR}/control_core/src/*.cpp)
+set(_core_has_step OFF)
+foreach(f ${_core_sources})
+  file(STRINGS ${f} _hits REGEX "Controller::step")
+  if(_hits)
+    set(_core_has_step ON)
+  endif()
+endforeach()
+set(WMM_FW_IMAGES ${_core_has_step})
+if(NOT WMM_ARM_CPU STREQUAL "m4")
+  set(WMM_FW_IMAGES OFF)  # the board is a Cortex-M4F; m3 builds the core and its tests only
+endif()
+message(STATUS "wmm firmware images: ${WMM_FW_IMAGES}")
+set(WMM_FW_IMAGES ${WMM_FW_IMAGES} PARENT_SCOPE)
+if(NOT WMM_FW_IMAGES)
+  return()
+endif()
+
+execute_process(COMMAND git -C ${CMAKE_SOURCE_DIR} rev-parse --short HEAD
+  OUTPUT_VARIABLE _git_rev OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+set(WMM_BUILD_REV "${PROJECT_VERSION} ${_git_rev}")
+
+# wmm_firmware_image(name sources...) - an image with size report (flash, static RAM, stack).
+function(wmm_firmware_image name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE wmm_fw)
+  target_compile_definitions(${name} PRIVATE "WMM_BUILD_ID=\"${name} ${WMM_BUILD_REV}\"")
+  target_compile_options(${name} PRIVATE -fstack-usage)
+  wmm_strict(${name})
+  wmm_arm_image(${name})
+  add_custom_command(TARGET ${name} POST_BUILD
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/size_report.py
+      --elf $<TARGET_FILE:${name}> --nm ${CMAKE_NM} --size ${CMAKE_SIZE}
+      --su-dir ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/${name}.dir
+      --out $<TARGET_FILE_DIR:${name}>/${name}.sizes.txt
+    VERBATIM)
+endfunction()
+
+wmm_firmware_image(wmm_qemu qemu/main.cpp)
+target_link_libraries(wmm_qemu PRIVATE wmm_semihost)
+wmm_firmware_image(wmm_board board/main.cpp board/clock.cpp)

@@ -164,6 +164,9 @@ TEST(Wire, PayloadSizesMatchPacking) {
   w::ByteWriter e(buf.data(), buf.size());
   w::pack(e, w::ErrorReport{});
   EXPECT_EQ(e.size(), w::kErrorSize);
+  w::ByteWriter f(buf.data(), buf.size());
+  w::pack(f, w::Status{});
+  EXPECT_EQ(f.size(), w::kStatusSize);
 }
 
 TEST(Wire, SensorFrameIsLittleEndianOnTheWire) {
@@ -221,6 +224,12 @@ TEST(Wire, RoundTripEveryType) {
   w::ErrorReport e2;
   ASSERT_TRUE(w::decode_payload(dec.frame(), e2));
   EXPECT_EQ(e2, e);
+
+  const w::Status st{1000, 2048, 123456, 2, 0, 168000000};
+  ASSERT_EQ(feed(dec, frame_of(st, 8)), 1);
+  w::Status st2;
+  ASSERT_TRUE(w::decode_payload(dec.frame(), st2));
+  EXPECT_EQ(st2, st);
   EXPECT_EQ(dec.errors().total(), 0u);
 }
 

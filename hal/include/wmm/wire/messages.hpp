@@ -18,6 +18,7 @@ enum class MsgType : std::uint8_t {
   sensor = 3,    // host → firmware (PIL) or sensor log: one tick's inputs
   actuator = 4,  // firmware → host (PIL) or actuator log: one tick's outputs
   error = 5,     // either way: a detected fault of the link or the firmware
+  status = 6,    // firmware → host, every so many ticks: health figures
 };
 
 // Bits of SensorFrame::valid.
@@ -29,7 +30,7 @@ enum SensorValid : std::uint8_t {
 };
 
 struct Hello {
-  std::array<char, 16> build_id{};  // NUL-padded, e.g. "wmm-qemu 0.1.0"
+  std::array<char, 24> build_id{};  // NUL-padded, e.g. "wmm_qemu 0.1.0 24209d8"
   std::uint8_t configured = 0;
   std::uint8_t state = 0;            // supervisor state (firmware/supervisor.hpp)
   friend bool operator==(const Hello&, const Hello&) = default;
@@ -79,6 +80,16 @@ enum class ErrorCode : std::uint8_t {
   fault = 7,               // supervisor entered fault; detail: its cause
 };
 
+struct Status {
+  std::uint32_t ticks = 0;           // control ticks run
+  std::uint32_t stack_used = 0;      // bytes of main stack used since reset (watermark)
+  std::uint32_t worst_tick = 0;      // longest tick, cycle-counter counts
+  std::uint32_t overruns = 0;        // late or long ticks
+  std::uint32_t link_errors = 0;     // decoder errors + sequence problems seen by the firmware
+  std::uint32_t counter_hz = 0;      // rate of the cycle counter behind worst_tick
+  friend bool operator==(const Status&, const Status&) = default;
+};
+
 struct ErrorReport {
   ErrorCode code = ErrorCode::none;
   std::uint16_t expected_seq = 0, got_seq = 0;
@@ -87,11 +98,12 @@ struct ErrorReport {
 };
 
 // Payload sizes; the decoder rejects a frame whose payload does not match its type.
-constexpr std::size_t kHelloSize = 18;
+constexpr std::size_t kHelloSize = 26;
 constexpr std::size_t kConfigSize = 27 * 4 + 2;
 constexpr std::size_t kSensorSize = 45;
 constexpr std::size_t kActuatorSize = 77;
 constexpr std::size_t kErrorSize = 9;
+constexpr std::size_t kStatusSize = 24;
 constexpr std::size_t kMaxPayload = kConfigSize;
 
 // Payload size of a known type, 0 for an unknown one.
@@ -102,6 +114,7 @@ constexpr std::size_t payload_size(std::uint8_t type) {
     case MsgType::sensor: return kSensorSize;
     case MsgType::actuator: return kActuatorSize;
     case MsgType::error: return kErrorSize;
+    case MsgType::status: return kStatusSize;
   }
   return 0;
 }
@@ -196,6 +209,24 @@ constexpr bool unpack(ByteReader& r, ErrorReport& m) {
   return r.exact();
 }
 
+constexpr void pack(ByteWriter& w, const Status& m) {
+  w.u32(m.ticks);
+  w.u32(m.stack_used);
+  w.u32(m.worst_tick);
+  w.u32(m.overruns);
+  w.u32(m.link_errors);
+  w.u32(m.counter_hz);
+}
+constexpr bool unpack(ByteReader& r, Status& m) {
+  m.ticks = r.u32();
+  m.stack_used = r.u32();
+  m.worst_tick = r.u32();
+  m.overruns = r.u32();
+  m.link_errors = r.u32();
+  m.counter_hz = r.u32();
+  return r.exact();
+}
+
 // core::Config: 27 raw words, then wheel law and robustness switches (one byte each).
 namespace detail {
 template <class T>
@@ -270,5 +301,6 @@ template <> constexpr MsgType type_of<core::Config>() { return MsgType::config; 
 template <> constexpr MsgType type_of<SensorFrame>() { return MsgType::sensor; }
 template <> constexpr MsgType type_of<ActuatorFrame>() { return MsgType::actuator; }
 template <> constexpr MsgType type_of<ErrorReport>() { return MsgType::error; }
+template <> constexpr MsgType type_of<Status>() { return MsgType::status; }
 
 }  // namespace wmm::wire

@@ -1,0 +1,103 @@
+#pragma once
+// The application's control tick, shared by the board and the QEMU images: sensors → supervisor
+// → core → actuators, and the tick's actuator frame (telemetry on the board, the answer in PIL).
+#include <array>
+#include <cstdint>
+#include <optional>
+
+#include "wmm/core/controller.hpp"
+#include "wmm/fw/supervisor.hpp"
+#include "wmm/hal/roles.hpp"
+#include "wmm/wire/messages.hpp"
+
+namespace wmm::fw {
+
+// Hal: a struct with members seam, joints, wheels, torch modelling the hal roles.
+template <class Hal, class Ctrl = core::Controller>
+class ControlApp {
+ public:
+  ControlApp(Hal& hal, const SupervisorLimits& limits) : hal_(hal), supervisor_(limits) {}
+
+  // (Re)creates the controller; its estimates start from config.initial.
+  void configure(const core::Config& config) {
+    controller_.emplace(config);
+    period_ = config.period;
+  }
+  [[nodiscard]] bool configured() const { return controller_.has_value(); }
+
+  // One control tick. status carries the requests and faults known outside (link, monitor,
+  // operator); event_flags (wire::FirmwareFlag) go into this tick's frame.
+  const wire::ActuatorFrame& tick(std::uint32_t tick_no, TickStatus status, std::uint32_t event_flags) {
+    const hal::SeamSample seam = hal_.seam.read();
+    const hal::JointReading joints = hal_.joints.read();
+    status.configured = configured();
+    status.sensor_valid = static_cast<std::uint8_t>((seam.valid ? wire::kValidSeam : 0u) |
+                                                    (joints.valid ? wire::kValidJoints : 0u) |
+                                                    (hal_.wheels.feedback_valid() ? wire::kValidEncoders : 0u));
+    const Command cmd = supervisor_.begin_tick(status);
+
+    wire::ActuatorFrame& f = frame_;
+    f = {};
+    f.tick = tick_no;
+    f.fw_flags = event_flags;
+    if ((status.sensor_valid & wire::kValidAll) != wire::kValidAll) f.fw_flags |= wire::kFwSensorInvalid;
+    core::Outputs out{};
+    if (cmd.step_controller) {
+      out = controller_->step(core::Inputs{joints.theta, seam.e1, seam.e2, seam.e3, seam.v_R, seam.omega_R});
+      supervisor_.end_tick(out.flags);
+      f.core_flags = out.flags;
+      f.saturations = out.saturations;
+      for (std::size_t i = 0; i < 3; ++i) f.links[i] = out.used.links[i].raw();
+      f.a1 = out.used.a1.raw();
+      f.a2 = out.used.a2.raw();
+      f.e4 = out.e4.raw();
+      f.e5 = out.e5.raw();
+      f.e6 = out.e6.raw();
+    }
+    // end_tick may have stopped the machine: only a tick still tracking drives.
+    if (cmd.drive && supervisor_.state() == State::tracking) {
+      if (!was_driving_) theta_d_ = joints.theta;
+      fx::Saturation sat;
+      for (std::size_t i = 0; i < 3; ++i) {
+        theta_d_[i] = fx::narrow<core::Angle>(theta_d_[i].wide() + (out.theta_dot[i] * period_).template align<28>(), sat);
+        f.theta_dot[i] = out.theta_dot[i].raw();
+      }
+      hal_.joints.set_targets(theta_d_, out.theta_dot);
+      hal_.wheels.set_speeds({out.omega_rw, out.omega_lw});
+      hal_.torch.set(true);
+      f.omega_rw = out.omega_rw.raw();
+      f.omega_lw = out.omega_lw.raw();
+      f.v_P = out.v_P.raw();
+      f.omega_P = out.omega_P.raw();
+      f.fw_flags |= wire::kFwTorchOn;
+      was_driving_ = true;
+    } else {
+      // Safe: wheels braked, servos holding where they are, torch off.
+      if (was_driving_ || !held_) theta_d_ = joints.theta;
+      held_ = true;
+      hal_.joints.set_targets(theta_d_, {});
+      hal_.wheels.brake();
+      hal_.torch.set(false);
+      f.fw_flags |= wire::kFwWheelsBraked | wire::kFwServosHolding;
+      was_driving_ = false;
+    }
+    f.state = static_cast<std::uint8_t>(supervisor_.state());
+    return f;
+  }
+
+  [[nodiscard]] const Supervisor& supervisor() const { return supervisor_; }
+  [[nodiscard]] const wire::ActuatorFrame& frame() const { return frame_; }
+  [[nodiscard]] const std::array<core::Angle, 3>& joint_targets() const { return theta_d_; }
+
+ private:
+  Hal& hal_;
+  Supervisor supervisor_;
+  std::optional<Ctrl> controller_;
+  core::Period period_ = core::Period::from(0.01);
+  std::array<core::Angle, 3> theta_d_{};
+  bool was_driving_ = false;
+  bool held_ = false;
+  wire::ActuatorFrame frame_{};
+};
+
+}  // namespace wmm::fw

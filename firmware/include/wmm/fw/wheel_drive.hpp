@@ -1,0 +1,48 @@
+#pragma once
+// Board wheel drive: the control tick sets wheel-speed set-points, the inner loop (called at
+// the PI's rate) closes them on the encoders through the H-bridges.
+#include <array>
+#include <cstdint>
+
+#include "wmm/core/types.hpp"
+#include "wmm/fw/wheel_pi.hpp"
+#include "wmm/hal/roles.hpp"
+
+namespace wmm::fw {
+
+template <hal::WheelEncoders Enc, hal::WheelPwm Pwm>
+class ClosedLoopWheels {
+ public:
+  ClosedLoopWheels(Enc& enc, Pwm& pwm, const WheelPiConfig& pi) : enc_(enc), pwm_(pwm), pi_{WheelSpeedPi(pi), WheelSpeedPi(pi)} {}
+
+  void set_speeds(const std::array<core::WheelRate, 2>& w) {
+    for (std::size_t i = 0; i < 2; ++i) setpoint_[i] = static_cast<float>(w[i].raw()) * (1.0f / 16777216.0f);
+    braked_ = false;
+  }
+  void brake() { braked_ = true; }
+  [[nodiscard]] bool feedback_valid() const { return started_; }
+
+  // Inner loop period: encoders → PI → duty, or brake.
+  void inner_step() {
+    const std::array<std::int32_t, 2> counts = enc_.read();
+    started_ = true;
+    for (std::size_t i = 0; i < 2; ++i) {
+      if (braked_) {
+        pi_[i].reset();
+        pwm_.brake(i);
+      } else {
+        pwm_.set_duty(i, pi_[i].update(setpoint_[i], counts[i]));
+      }
+    }
+  }
+
+ private:
+  Enc& enc_;
+  Pwm& pwm_;
+  std::array<WheelSpeedPi, 2> pi_;
+  std::array<float, 2> setpoint_{};
+  volatile bool braked_ = true;
+  bool started_ = false;
+};
+
+}  // namespace wmm::fw

@@ -1,0 +1,67 @@
+#pragma once
+// Inner wheel-speed loop: PI on the encoder speed with duty limits and anti-windup by
+// conditional integration (the integrator stops when the output is clamped and the error
+// would push it further). Single precision: the M4F has an FPU, and this loop does not need
+// to match the host bit for bit.
+#include <cstdint>
+
+#include "wmm/hal/roles.hpp"
+
+namespace wmm::fw {
+
+struct WheelPiConfig {
+  float kp = 40.0f;                // duty (1/10000) per rad/s of speed error
+  float ki = 400.0f;               // duty per rad of integrated error
+  float dt = 0.001f;               // loop period, s
+  float counts_per_rad = 318.31f;  // encoder counts per wheel radian (2000 counts/rev)
+  hal::Duty duty_max = 9500;       // |duty| limit (leaves the bridge's bootstrap time)
+};
+
+class WheelSpeedPi {
+ public:
+  explicit WheelSpeedPi(const WheelPiConfig& c = {}) : c_(c) {}
+
+  // One loop period: set-point (rad/s) and the encoder count now; returns the duty to apply.
+  hal::Duty update(float setpoint, std::int32_t counts) {
+    if (!primed_) {
+      primed_ = true;
+      last_counts_ = counts;
+    }
+    // Difference in unsigned arithmetic: correct across the 32-bit wrap of the extended count.
+    const auto delta = static_cast<std::int32_t>(static_cast<std::uint32_t>(counts) -
+                                                 static_cast<std::uint32_t>(last_counts_));
+    last_counts_ = counts;
+    speed_ = static_cast<float>(delta) / (c_.counts_per_rad * c_.dt);
+    const float e = setpoint - speed_;
+    const float lim = static_cast<float>(c_.duty_max);
+    const float candidate = integral_ + c_.ki * c_.dt * e;
+    const float u = c_.kp * e + candidate;
+    const bool pushing_high = u > lim && e > 0.0f;
+    const bool pushing_low = u < -lim && e < 0.0f;
+    if (!pushing_high && !pushing_low) integral_ = candidate;
+    if (integral_ > lim) integral_ = lim;
+    if (integral_ < -lim) integral_ = -lim;
+    float out = c_.kp * e + integral_;
+    if (out > lim) out = lim;
+    if (out < -lim) out = -lim;
+    return static_cast<hal::Duty>(out);
+  }
+
+  // Brake or coast: forget the integral so that restarting does not kick.
+  void reset() {
+    integral_ = 0.0f;
+    primed_ = false;
+  }
+
+  [[nodiscard]] float speed() const { return speed_; }
+  [[nodiscard]] float integral() const { return integral_; }
+
+ private:
+  WheelPiConfig c_;
+  float integral_ = 0.0f;
+  float speed_ = 0.0f;
+  std::int32_t last_counts_ = 0;
+  bool primed_ = false;
+};
+
+}  // namespace wmm::fw

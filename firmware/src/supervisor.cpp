@@ -1,0 +1,98 @@
+#include "wmm/fw/supervisor.hpp"
+
+#include "wmm/core/controller.hpp"
+
+namespace wmm::fw {
+
+const char* to_string(State s) {
+  switch (s) {
+    case State::boot: return "boot";
+    case State::idle: return "idle";
+    case State::armed: return "armed";
+    case State::tracking: return "tracking";
+    case State::safe_stop: return "safe_stop";
+    case State::fault: return "fault";
+  }
+  return "?";
+}
+
+const char* to_string(Cause c) {
+  switch (c) {
+    case Cause::none: return "none";
+    case Cause::sensor_invalid: return "sensor_invalid";
+    case Cause::saturation: return "saturation";
+    case Cause::singularity: return "singularity";
+    case Cause::overrun: return "overrun";
+    case Cause::link: return "link";
+    case Cause::stop_request: return "stop_request";
+  }
+  return "?";
+}
+
+void Supervisor::enter(State s, Cause c) {
+  if (s != state_) ++transitions_;
+  state_ = s;
+  cause_ = c;
+  armed_for_ = 0;
+  saturated_run_ = 0;
+  singular_run_ = 0;
+}
+
+void Supervisor::reset() {
+  state_ = State::boot;
+  cause_ = Cause::none;
+  armed_for_ = saturated_run_ = singular_run_ = 0;
+  counts_ = {};
+  transitions_ = 0;
+}
+
+Command Supervisor::begin_tick(const TickStatus& s) {
+  if (state_ != State::fault) {
+    if (s.overrun_fault) enter(State::fault, Cause::overrun);
+    else if (s.link_fault) enter(State::fault, Cause::link);
+  }
+  // Transitions cascade within one tick, so a valid, configured first tick already tracks.
+  if (state_ == State::boot && s.configured) enter(State::idle);
+  if (state_ == State::idle && sensors_ok(s)) enter(State::armed);
+  if (state_ == State::armed) {
+    if (!sensors_ok(s)) {
+      enter(State::idle);
+    } else if (armed_for_ >= limits_.arm_ticks && (limits_.auto_start || s.start_request)) {
+      enter(State::tracking);
+    } else if (armed_for_ < UINT16_MAX) {
+      ++armed_for_;
+    }
+  }
+  if (state_ == State::tracking) {
+    if (s.stop_request) enter(State::safe_stop, Cause::stop_request);
+    else if (!sensors_ok(s)) enter(State::safe_stop, Cause::sensor_invalid);
+  }
+  if (state_ == State::safe_stop && s.clear_request && !s.stop_request) enter(State::idle);
+
+  Command c;
+  c.step_controller = state_ == State::tracking;
+  c.drive = c.step_controller;
+  c.torch_on = c.step_controller;
+  return c;
+}
+
+void Supervisor::end_tick(std::uint32_t f) {
+  auto bump = [](std::uint32_t& n) {
+    if (n != UINT32_MAX) ++n;
+  };
+  if ((f & core::kFlagSaturated) != 0u) bump(counts_.saturated);
+  if ((f & core::kFlagSingularityGuard) != 0u) bump(counts_.singular);
+  if ((f & core::kFlagLinkProjected) != 0u) bump(counts_.link_projected);
+  if ((f & core::kFlagWheelProjected) != 0u) bump(counts_.wheel_projected);
+  if ((f & core::kFlagJointRateLimited) != 0u) bump(counts_.joint_rate_limited);
+  if ((f & core::kFlagWheelRateLimited) != 0u) bump(counts_.wheel_rate_limited);
+  if (state_ != State::tracking) return;
+  // Projections and rate limits are the core doing its job: counted, not acted on. Persistent
+  // saturation or singularity means the set-points are no longer the law's: stop.
+  saturated_run_ = (f & core::kFlagSaturated) != 0u ? static_cast<std::uint16_t>(saturated_run_ + 1u) : 0u;
+  singular_run_ = (f & core::kFlagSingularityGuard) != 0u ? static_cast<std::uint16_t>(singular_run_ + 1u) : 0u;
+  if (saturated_run_ > limits_.max_saturated_ticks) enter(State::safe_stop, Cause::saturation);
+  else if (singular_run_ > limits_.max_singular_ticks) enter(State::safe_stop, Cause::singularity);
+}
+
+}  // namespace wmm::fw
