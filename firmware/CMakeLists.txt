@@ -51,17 +51,23 @@ function(wmm_firmware_image name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE wmm_fw)
   target_compile_definitions(${name} PRIVATE "WMM_BUILD_ID=\"${name} ${WMM_BUILD_REV}\"")
-  target_compile_options(${name} PRIVATE -fstack-usage)
+  target_compile_options(${name} PRIVATE -fstack-usage -fcallgraph-info=su)
   wmm_strict(${name})
   wmm_arm_image(${name})
   add_custom_command(TARGET ${name} POST_BUILD
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/size_report.py
       --elf $<TARGET_FILE:${name}> --nm ${CMAKE_NM} --size ${CMAKE_SIZE}
       --su-dir ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/${name}.dir
+      --su-dir ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/wmm_fw.dir
+      --su-dir ${CMAKE_BINARY_DIR}/control_core/CMakeFiles/wmm_core.dir
       --out $<TARGET_FILE_DIR:${name}>/${name}.sizes.txt
     VERBATIM)
 endfunction()
 
+# Stack figures need the call graph of everything the images run.
+target_compile_options(wmm_fw PRIVATE -fstack-usage -fcallgraph-info=su)
+target_compile_options(wmm_core PRIVATE -fstack-usage -fcallgraph-info=su)
+
 wmm_firmware_image(wmm_qemu qemu/main.cpp)
 target_link_libraries(wmm_qemu PRIVATE wmm_semihost)
-wmm_firmware_image(wmm_board board/main.cpp board/clock.cpp)
+wmm_firmware_image(wmm_board board/main.cpp)

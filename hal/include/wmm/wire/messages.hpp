@@ -22,12 +22,10 @@ enum class MsgType : std::uint8_t {
 };
 
 // Bits of SensorFrame::valid.
-enum SensorValid : std::uint8_t {
-  kValidSeam = 1u << 0,      // e1, e2, e3 came from a seam sensor lock
-  kValidJoints = 1u << 1,    // joint angles read back from the servos
-  kValidEncoders = 1u << 2,  // wheel encoder counts are current
-  kValidAll = kValidSeam | kValidJoints | kValidEncoders,
-};
+constexpr std::uint8_t kValidSeam = 1u << 0;      // e1, e2, e3 came from a seam sensor lock
+constexpr std::uint8_t kValidJoints = 1u << 1;    // joint angles read back from the servos
+constexpr std::uint8_t kValidEncoders = 1u << 2;  // wheel encoder counts are current
+constexpr std::uint8_t kValidAll = kValidSeam | kValidJoints | kValidEncoders;
 
 struct Hello {
   std::array<char, 24> build_id{};  // NUL-padded, e.g. "wmm_qemu 0.1.0 24209d8"
@@ -47,14 +45,12 @@ struct SensorFrame {
 };
 
 // Bits of ActuatorFrame::fw_flags (firmware-side events, next to the core's Outputs::flags).
-enum FirmwareFlag : std::uint32_t {
-  kFwTorchOn = 1u << 0,
-  kFwWheelsBraked = 1u << 1,
-  kFwServosHolding = 1u << 2,
-  kFwOverrun = 1u << 3,        // this tick started late or ran long
-  kFwSensorInvalid = 1u << 4,  // a required sensor was invalid this tick
-  kFwLinkError = 1u << 5,      // a link error was detected since the last actuator frame
-};
+constexpr std::uint32_t kFwTorchOn = 1u << 0;
+constexpr std::uint32_t kFwWheelsBraked = 1u << 1;
+constexpr std::uint32_t kFwServosHolding = 1u << 2;
+constexpr std::uint32_t kFwOverrun = 1u << 3;        // this tick started late or ran long
+constexpr std::uint32_t kFwSensorInvalid = 1u << 4;  // a required sensor was invalid this tick
+constexpr std::uint32_t kFwLinkError = 1u << 5;      // the link has seen an error (latched)
 
 struct ActuatorFrame {
   std::uint32_t tick = 0;

@@ -1,0 +1,139 @@
+// STM32F405 board image: 1 kHz SysTick runs the inner wheel-speed loop; every control period
+// the main loop runs the application tick and sends its actuator frame as telemetry on USART1
+// (which also accepts a new config while not tracking). The seam tracker talks on USART2.
+#include "wmm/core/controller.hpp"
+#include "wmm/fw/build_id.hpp"
+#include "wmm/fw/control_app.hpp"
+#include "wmm/fw/tick_monitor.hpp"
+#include "wmm/fw/wheel_drive.hpp"
+#include "wmm/hal/link/host_link.hpp"
+#include "wmm/hal/link/seam_link.hpp"
+#include "wmm/hal/stm32/clock.hpp"
+#include "wmm/hal/stm32/encoders.hpp"
+#include "wmm/hal/stm32/servos.hpp"
+#include "wmm/hal/stm32/timing.hpp"
+#include "wmm/hal/stm32/usart.hpp"
+#include "wmm/hal/stm32/wheel_pwm.hpp"
+
+extern "C" std::uint32_t wmm_rt_stack_used();
+
+namespace {
+
+using namespace wmm;
+namespace st = hal::stm32;
+
+constexpr std::uint32_t kInnerHz = 1000;  // wheel-speed loop and scheduler resolution
+constexpr std::uint32_t kWatchdogMs = 50;
+constexpr std::uint32_t kTorchPin = 5;    // PB5 drives the torch relay; low = off
+
+// The paper's scenario (control-law.md section 6) until the host sends another config.
+core::Config default_config() {
+  core::Config c;
+  c.period = core::Period::from(0.01);
+  c.k14 = {core::Gain::from(1.4), core::Gain::from(1.5), core::Gain::from(1.7), core::Gain::from(1.6)};
+  c.k5 = core::CurvatureGain::from(65.0);
+  c.k6 = core::AngleGain::from(1.25);
+  c.gamma = {core::Gamma::from(0.265), core::Gamma::from(0.1875), core::Gamma::from(0.1635)};
+  c.gamma_p = {core::GammaP::from(4640.0), core::GammaP::from(12.4)};
+  c.initial.links = {core::Length::from(0.195), core::Length::from(0.195), core::Length::from(0.195)};
+  c.initial.a1 = core::InvLength::from(1.0 / 0.027);
+  c.initial.a2 = core::Ratio::from(0.11 / 0.027);
+  return c;
+}
+
+struct BoardHal {
+  hal::LinkSeamSensor<st::Usart<>> seam;
+  st::PwmServos<> joints;
+  fw::ClosedLoopWheels<st::QuadratureEncoders<>, st::HBridgePwm<>> wheels;
+  st::GpioOutput<> torch;
+};
+
+st::ClockResult g_clock;
+st::SysTickTimer<>* g_tick = nullptr;
+fw::ClosedLoopWheels<st::QuadratureEncoders<>, st::HBridgePwm<>>* g_wheels = nullptr;
+
+}  // namespace
+
+extern "C" void SysTick_Handler() {
+  if (g_wheels != nullptr) g_wheels->inner_step();
+  if (g_tick != nullptr) g_tick->on_interrupt();
+}
+
+int main() {
+  g_clock = st::clock_setup(st::block<st::RccRegs>(st::addr::kRcc), st::block<st::FlashRegs>(st::addr::kFlash));
+  st::enable_peripheral_clocks(st::block<st::RccRegs>(st::addr::kRcc));
+
+  static st::Usart<> host_uart(st::block<st::UsartRegs>(st::addr::kUsart1));
+  static st::Usart<> seam_uart(st::block<st::UsartRegs>(st::addr::kUsart2));
+  host_uart.start(g_clock.apb2_hz, 921'600u);
+  seam_uart.start(g_clock.apb1_hz, 460'800u);
+
+  static st::QuadratureEncoders<> encoders(st::block<st::TimRegs>(st::addr::kTim3), st::block<st::TimRegs>(st::addr::kTim4));
+  static st::HBridgePwm<> pwm(st::block<st::TimRegs>(st::addr::kTim1), g_clock.apb2_timer_hz, 20'000u);
+  encoders.start();
+  pwm.start();
+  const std::array<st::ServoCalibration, 3> cal{};
+  static BoardHal board{
+      hal::LinkSeamSensor<st::Usart<>>(seam_uart, 3),
+      st::PwmServos<>(st::block<st::TimRegs>(st::addr::kTim5), st::block<st::AdcRegs>(st::addr::kAdc1),
+                      g_clock.apb1_timer_hz, cal),
+      fw::ClosedLoopWheels<st::QuadratureEncoders<>, st::HBridgePwm<>>(encoders, pwm, fw::WheelPiConfig{}),
+      st::GpioOutput<>(st::block<st::GpioRegs>(st::addr::kGpioB), kTorchPin)};
+  board.torch.start();
+  board.joints.start();
+
+  st::DwtCycleCounter<> cycles(st::block<st::DwtRegs>(st::addr::kDwt),
+                               *reinterpret_cast<st::Reg*>(st::addr::kDemcr));
+  cycles.start();
+  static hal::HostLink<st::Usart<>> link(host_uart);
+  fw::SupervisorLimits limits;
+  limits.auto_start = false;  // the operator starts the weld (a config frame re-arms)
+  limits.arm_ticks = 50;      // 0.5 s of valid sensors before tracking may start
+  static fw::ControlApp<BoardHal> app(board, limits);
+  core::Config config = default_config();
+  app.configure(config);
+
+  auto period_ms = [](const core::Config& c) {
+    const std::int64_t ms = (std::int64_t{c.period.raw()} * 1000 + (1 << 29)) >> 30;
+    return static_cast<std::uint32_t>(ms < 1 ? 1 : ms);
+  };
+  std::uint32_t every = period_ms(config);
+  fw::TickMonitor monitor({every * (g_clock.sysclk_hz / kInnerHz), g_clock.sysclk_hz / 5000u,
+                           every * (g_clock.sysclk_hz / kInnerHz) / 2u, 3});
+
+  static st::SysTickTimer<> tick(st::block<st::SysTickRegs>(st::addr::kSysTick), g_clock.sysclk_hz);
+  g_tick = &tick;
+  g_wheels = &board.wheels;
+  tick.start(kInnerHz);
+  st::IndependentWatchdog<> watchdog(st::block<st::IwdgRegs>(st::addr::kIwdg));
+  watchdog.start(kWatchdogMs);
+  link.send(wire::Hello{fw::build_id(), 1, static_cast<std::uint8_t>(app.supervisor().state())});
+
+  std::uint32_t elapsed = 0, ticks = 0;
+  bool start_request = false;
+  for (;;) {
+    if (link.poll() == hal::LinkEvent::config && app.supervisor().state() != fw::State::tracking &&
+        core::validate(link.config()) == core::ConfigError::kOk) {
+      config = link.config();
+      app.configure(config);
+      every = period_ms(config);
+      start_request = true;  // a config from the operator's station means "weld with this"
+    }
+    elapsed += tick.take();
+    if (elapsed < every) continue;
+    elapsed -= every;
+    monitor.tick_started(cycles.now());
+    fw::TickStatus status;
+    status.start_request = start_request;
+    status.overrun_fault = monitor.fault();
+    status.link_fault = false;  // telemetry loss must not stop a weld; it is counted instead
+    const wire::ActuatorFrame& f = app.tick(ticks, status, monitor.overrun_last_tick() ? wire::kFwOverrun : 0u);
+    monitor.tick_finished(cycles.now());
+    link.send(f);
+    if (++ticks % 100u == 0u) {
+      link.send(wire::Status{ticks, wmm_rt_stack_used(), monitor.worst_duration(), monitor.overruns(),
+                             link.errors().total(), g_clock.sysclk_hz});
+    }
+    watchdog.kick();
+  }
+}
