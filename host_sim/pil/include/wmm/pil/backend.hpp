@@ -1,0 +1,42 @@
+#pragma once
+// PIL behind the simulator's ControllerBackend: inputs quantised exactly as the SIL fixed
+// backend does (sim::quantize_inputs), outputs rebuilt from the firmware's raw words and
+// converted like SIL's (sim::to_tick_output), so both backends can be compared bit for bit.
+#include <memory>
+#include <string>
+
+#include "wmm/pil/session.hpp"
+#include "wmm/sim/backend.hpp"
+#include "wmm/sim/scenario.hpp"
+
+namespace wmm::pil {
+
+// The image built by the m4 preset, unless a run names another (PIL_DEFAULT_FIRMWARE).
+std::string default_firmware();
+
+class PilBackend final : public sim::ControllerBackend {
+ public:
+  PilBackend(const core::Config& config, const Options& options);
+  PilBackend(const sim::Scenario& sc, const Options& options);
+  ~PilBackend() override;
+  [[nodiscard]] std::string name() const override { return "pil"; }
+  sim::TickOutput step(const sim::TickInput& in) override;
+  [[nodiscard]] const Session& session() const { return session_; }
+
+  // "pil: 6001 ticks in 12.3 s = 488 ticks/s; firmware stack 1234 B, worst tick 56 µs".
+  [[nodiscard]] std::string report() const;
+
+ private:
+  Session session_;
+};
+
+// Frame ↔ core words (the firmware's view of a tick).
+wire::SensorFrame to_sensor_frame(std::uint32_t tick, const core::Inputs& in);
+core::Outputs to_outputs(const wire::ActuatorFrame& f);
+
+// wmm-sim integration: `wmm-sim run SCENARIO --out DIR --pil [--firmware ELF]`. Registers
+// the "pil" backend and the options; called by a static initialiser in register.cpp, which
+// is compiled into wmm-sim.
+void register_with_wmm_sim();
+
+}  // namespace wmm::pil

@@ -1,0 +1,44 @@
+// Compiled into wmm-sim: `run --pil [--firmware ELF] [--qemu PATH]` selects the firmware under
+// QEMU as the controller.
+#include <cstdio>
+#include <memory>
+
+#include "wmm/pil/backend.hpp"
+#include "wmm/sim/backends.hpp"
+#include "wmm/sim/cli.hpp"
+
+namespace {
+
+wmm::pil::Options& options() {
+  static wmm::pil::Options o{wmm::pil::default_firmware()};
+  return o;
+}
+
+// Prints the PIL figures when the run is over (the runner owns the backend until then).
+class ReportingBackend final : public wmm::sim::ControllerBackend {
+ public:
+  explicit ReportingBackend(const wmm::sim::Scenario& sc) : pil_(sc, options()) {}
+  ~ReportingBackend() override { std::fprintf(stderr, "%s\n", pil_.report().c_str()); }
+  [[nodiscard]] std::string name() const override { return "pil"; }
+  wmm::sim::TickOutput step(const wmm::sim::TickInput& in) override { return pil_.step(in); }
+
+ private:
+  wmm::pil::PilBackend pil_;
+};
+
+const bool registered = [] {
+  wmm::sim::register_backend("pil", "the firmware image under QEMU (processor in the loop)",
+                             [](const wmm::sim::Scenario& sc) { return std::make_unique<ReportingBackend>(sc); });
+  wmm::sim::register_run_options([](CLI::App& run, std::string& controller) {
+    run.add_flag_callback("--pil", [&controller] { controller = "pil"; }, "run the firmware under QEMU (same as -c pil)");
+    run.add_option("--firmware", options().firmware, "firmware image for --pil (default " + options().firmware + ")");
+    run.add_option("--qemu", options().qemu, "QEMU for --pil (default qemu-system-arm)");
+  });
+  return true;
+}();
+
+}  // namespace
+
+namespace wmm::pil {
+void register_with_wmm_sim() { (void)registered; }
+}  // namespace wmm::pil

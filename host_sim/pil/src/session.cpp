@@ -1,0 +1,294 @@
+#include "wmm/pil/session.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <atomic>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace wmm::pil {
+
+namespace {
+
+// QEMU children alive now, for the fatal-signal handler (async-signal-safe: atomics only).
+constexpr std::size_t kMaxChildren = 16;
+std::array<std::atomic<pid_t>, kMaxChildren> g_children{};
+struct sigaction g_previous[32];
+
+void on_fatal_signal(int sig) {
+  for (auto& c : g_children) {
+    const pid_t p = c.load();
+    if (p > 0) kill(p, SIGKILL);
+  }
+  sigaction(sig, &g_previous[sig], nullptr);
+  raise(sig);
+}
+
+void install_signal_handlers() {
+  static std::atomic<bool> installed{false};
+  if (installed.exchange(true)) return;
+  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) {
+    struct sigaction sa {};
+    sa.sa_handler = on_fatal_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(sig, &sa, &g_previous[sig]);
+  }
+}
+
+void register_child(pid_t p) {
+  for (auto& c : g_children) {
+    pid_t empty = 0;
+    if (c.compare_exchange_strong(empty, p)) return;
+  }
+}
+
+void unregister_child(pid_t p) {
+  for (auto& c : g_children) {
+    pid_t mine = p;
+    if (c.compare_exchange_strong(mine, 0)) return;
+  }
+}
+
+std::string tail_of(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  std::string s = ss.str();
+  if (s.size() > 1500) s = "..." + s.substr(s.size() - 1500);
+  return s.empty() ? std::string("(empty)") : s;
+}
+
+std::string errno_text(const char* what) { return std::string(what) + ": " + std::strerror(errno); }
+
+const char* code_name(wire::ErrorCode c) {
+  switch (c) {
+    case wire::ErrorCode::none: return "none";
+    case wire::ErrorCode::sequence_gap: return "sequence gap";
+    case wire::ErrorCode::sequence_duplicate: return "duplicate frame";
+    case wire::ErrorCode::corrupted: return "corrupted frames";
+    case wire::ErrorCode::bad_config: return "bad config";
+    case wire::ErrorCode::unexpected_type: return "unexpected message type";
+    case wire::ErrorCode::overrun: return "overrun";
+    case wire::ErrorCode::fault: return "fault";
+  }
+  return "unknown error code";
+}
+
+const char* state_name(std::uint8_t s) {
+  static const char* names[] = {"boot", "idle", "armed", "tracking", "safe_stop", "fault"};
+  return s < 6 ? names[s] : "unknown";
+}
+
+}  // namespace
+
+std::string describe(const wire::ErrorReport& e) {
+  std::ostringstream o;
+  o << code_name(e.code) << " (expected seq " << e.expected_seq << ", got " << e.got_seq << ", detail " << e.detail;
+  if (e.code == wire::ErrorCode::bad_config) o << ": " << core::config_field_name(static_cast<core::ConfigError>(e.detail));
+  o << ")";
+  return o.str();
+}
+
+Session::Session(const core::Config& config, const Options& options) : options_(options) {
+  if (options_.firmware.empty() || access(options_.firmware.c_str(), R_OK) != 0) {
+    throw Error("pil: firmware image '" + options_.firmware +
+                "' not found or unreadable (build the m4 preset: cmake --build --preset m4, or pass --firmware)");
+  }
+  char tmpl[] = "/tmp/wmm-pil-XXXXXX";
+  if (mkdtemp(tmpl) == nullptr) throw Error(errno_text("pil: mkdtemp"));
+  dir_ = tmpl;
+  socket_path_ = dir_ + "/usart1.sock";
+  log_path_ = options_.log_path.empty() ? dir_ + "/qemu.log" : options_.log_path;
+  try {
+    listen_fd_ = socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+    if (listen_fd_ < 0) fail(errno_text("socket"));
+    sockaddr_un addr{};
+    addr.sun_family = AF_UNIX;
+    std::strncpy(addr.sun_path, socket_path_.c_str(), sizeof addr.sun_path - 1);
+    if (bind(listen_fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) fail(errno_text("bind"));
+    if (listen(listen_fd_, 1) != 0) fail(errno_text("listen"));
+
+    install_signal_handlers();
+    const std::string chardev = "socket,id=usart1,path=" + socket_path_;
+    std::vector<std::string> args = {options_.qemu, "-M", "netduinoplus2", "-display", "none", "-monitor", "none",
+                                     "-nodefaults", "-chardev", chardev, "-serial", "chardev:usart1",
+                                     "-semihosting-config", "enable=on,target=native", "-kernel", options_.firmware};
+    const int log_fd = open(log_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (log_fd < 0) fail(errno_text(("open " + log_path_).c_str()));
+    const pid_t parent = getpid();
+    const pid_t pid = fork();
+    if (pid < 0) fail(errno_text("fork"));
+    if (pid == 0) {
+      prctl(PR_SET_PDEATHSIG, SIGKILL);  // dies with us, even on SIGKILL
+      if (getppid() != parent) _exit(127);
+      dup2(log_fd, STDOUT_FILENO);
+      dup2(log_fd, STDERR_FILENO);
+      std::vector<char*> argv;
+      for (auto& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      execvp(argv[0], argv.data());
+      dprintf(log_fd, "exec %s: %s\n", argv[0], std::strerror(errno));
+      _exit(127);
+    }
+    close(log_fd);
+    pid_ = pid;
+    register_child(pid);
+
+    // Accept QEMU's connection, watching for it dying first.
+    const auto deadline = std::chrono::steady_clock::now() + options_.start_timeout;
+    while (fd_ < 0) {
+      pollfd p{listen_fd_, POLLIN, 0};
+      const int r = poll(&p, 1, 50);
+      if (r > 0) {
+        fd_ = accept4(listen_fd_, nullptr, nullptr, SOCK_CLOEXEC);
+        if (fd_ < 0) fail(errno_text("accept"));
+        break;
+      }
+      int status = 0;
+      if (waitpid(pid_, &status, WNOHANG) == pid_) {
+        unregister_child(pid_);
+        pid_ = -1;
+        fail("QEMU exited before connecting to the link (status " + std::to_string(status) + ")");
+      }
+      if (std::chrono::steady_clock::now() > deadline) fail("QEMU did not connect within the start timeout");
+    }
+
+    // The firmware announces itself once its receiver is on; then the config, then "configured".
+    wire::Hello hello;
+    wire::FrameView f = receive(options_.start_timeout, "the firmware's Hello");
+    if (!wire::decode_payload(f, hello)) fail("expected Hello, got message type " + std::to_string(int(f.type)));
+    build_id_.assign(hello.build_id.data(), strnlen(hello.build_id.data(), hello.build_id.size()));
+    const std::uint8_t sync = 0;
+    if (::send(fd_, &sync, 1, MSG_NOSIGNAL) != 1) fail(errno_text("send"));  // resync delimiter
+    send(config);
+    f = receive(options_.start_timeout, "the firmware's reply to the config");
+    if (f.type == wire::MsgType::error) {
+      wire::ErrorReport e;
+      wire::decode_payload(f, e);
+      fail("firmware refused the config: " + describe(e));
+    }
+    if (!wire::decode_payload(f, hello) || hello.configured != 1) fail("firmware did not acknowledge the config");
+  } catch (...) {
+    stop();
+    throw;
+  }
+}
+
+Session::~Session() { stop(); }
+
+void Session::stop() {
+  if (fd_ >= 0) close(fd_);
+  if (listen_fd_ >= 0) close(listen_fd_);
+  fd_ = listen_fd_ = -1;
+  if (pid_ > 0) {
+    kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+    unregister_child(pid_);
+    pid_ = -1;
+  }
+  if (!socket_path_.empty()) unlink(socket_path_.c_str());
+  if (options_.log_path.empty() && !log_path_.empty()) unlink(log_path_.c_str());
+  if (!dir_.empty()) rmdir(dir_.c_str());
+  socket_path_.clear();
+  dir_.clear();
+}
+
+void Session::fail(const std::string& what) {
+  std::string msg = "pil: " + what + " [firmware " + options_.firmware + "]";
+  if (!log_path_.empty()) msg += "\nQEMU output: " + tail_of(log_path_);
+  throw Error(msg);
+}
+
+template <class M>
+void Session::send(const M& msg) {
+  std::array<std::uint8_t, wire::kMaxEncoded> buf{};
+  const std::size_t n = wire::encode_frame(msg, tx_seq_, buf.data(), buf.size());
+  tx_seq_ = static_cast<std::uint16_t>(tx_seq_ + 1u);
+  std::size_t done = 0;
+  while (done < n) {
+    const ssize_t w = ::send(fd_, buf.data() + done, n - done, MSG_NOSIGNAL);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) fail(errno_text("send to the firmware"));
+    done += static_cast<std::size_t>(w);
+  }
+}
+
+wire::FrameView Session::receive(std::chrono::milliseconds timeout, const char* waiting_for) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  std::array<std::uint8_t, 512> buf{};
+  for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) fail(std::string("timeout waiting for ") + waiting_for);
+    pollfd p{fd_, POLLIN, 0};
+    const int r = poll(&p, 1, static_cast<int>(left.count()));
+    if (r < 0 && errno == EINTR) continue;
+    if (r < 0) fail(errno_text("poll"));
+    if (r == 0) continue;
+    // One byte at a time is enough here: frames end in 0x00, and we must stop right there.
+    const ssize_t n = recv(fd_, buf.data(), 1, 0);
+    if (n == 0) fail(std::string("the firmware closed the link while waiting for ") + waiting_for);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      fail(errno_text("recv"));
+    }
+    const std::uint32_t before = decoder_.errors().total();
+    const bool done = decoder_.push(buf[0]);
+    if (decoder_.errors().total() != before) {
+      const wire::DecodeErrors& e = decoder_.errors();
+      fail("corrupted frame from the firmware (crc " + std::to_string(e.crc) + ", cobs " + std::to_string(e.cobs) +
+           ", truncated " + std::to_string(e.truncated) + ", length " + std::to_string(e.length) + ", version " +
+           std::to_string(e.version) + ", type " + std::to_string(e.unknown_type) + ", overflow " +
+           std::to_string(e.overflow) + ")");
+    }
+    if (!done) continue;
+    const wire::FrameView f = decoder_.frame();
+    const std::uint16_t expected = rx_seq_.expected();
+    switch (rx_seq_.accept(f.seq)) {
+      case wire::SeqVerdict::in_order: break;
+      case wire::SeqVerdict::duplicate: fail("duplicate frame from the firmware (seq " + std::to_string(f.seq) + ")");
+      case wire::SeqVerdict::gap:
+        fail("lost frames from the firmware: expected seq " + std::to_string(expected) + ", got " + std::to_string(f.seq));
+    }
+    if (f.type == wire::MsgType::status) {
+      if (wire::decode_payload(f, stats_.firmware)) stats_.have_firmware_status = true;
+      continue;
+    }
+    if (f.type == wire::MsgType::error) {
+      wire::ErrorReport e;
+      if (wire::decode_payload(f, e) && e.code != wire::ErrorCode::bad_config) {
+        fail("the firmware reported " + describe(e) + " while the host waited for " + waiting_for);
+      }
+    }
+    return f;
+  }
+}
+
+wire::ActuatorFrame Session::step(const wire::SensorFrame& in) {
+  const auto t0 = std::chrono::steady_clock::now();
+  send(in);
+  const std::string what = "the actuator frame of tick " + std::to_string(in.tick);
+  const wire::FrameView f = receive(options_.tick_timeout, what.c_str());
+  wire::ActuatorFrame out;
+  if (!wire::decode_payload(f, out)) fail("expected " + what + ", got message type " + std::to_string(int(f.type)));
+  if (out.tick != in.tick) fail("actuator frame for tick " + std::to_string(out.tick) + " answered tick " + std::to_string(in.tick));
+  if (out.state != 3) {
+    fail("firmware is in state " + std::string(state_name(out.state)) + " at tick " + std::to_string(in.tick) +
+         " (fw_flags 0x" + [&] { std::ostringstream o; o << std::hex << out.fw_flags; return o.str(); }() + ")");
+  }
+  stats_.wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ++stats_.ticks;
+  return out;
+}
+
+}  // namespace wmm::pil
