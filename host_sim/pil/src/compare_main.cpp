@@ -47,7 +47,8 @@ int main(int argc, char** argv) {
   CLI::App app("SIL (fixed) versus PIL (firmware under QEMU), tick by tick");
   std::string scenario, law, out_dir;
   double duration = 0;
-  wmm::pil::Options opt{wmm::pil::default_firmware()};
+  wmm::pil::Options opt;
+  opt.firmware = wmm::pil::default_firmware();
   app.add_option("scenario", scenario, "scenario file")->required();
   app.add_option("--firmware", opt.firmware, "QEMU firmware image (default " + opt.firmware + ")");
   app.add_option("--qemu", opt.qemu, "QEMU executable");

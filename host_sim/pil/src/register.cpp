@@ -10,7 +10,11 @@
 namespace {
 
 wmm::pil::Options& options() {
-  static wmm::pil::Options o{wmm::pil::default_firmware()};
+  static wmm::pil::Options o = [] {
+    wmm::pil::Options x;
+    x.firmware = wmm::pil::default_firmware();
+    return x;
+  }();
   return o;
 }
 
