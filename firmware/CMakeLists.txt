@@ -59,14 +59,17 @@ function(wmm_firmware_image name)
       --elf $<TARGET_FILE:${name}> --nm ${CMAKE_NM} --size ${CMAKE_SIZE}
       --su-dir ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/${name}.dir
       --su-dir ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/wmm_fw.dir
+      --su-dir ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/wmm_semihost.dir
+      --su-dir ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/wmm_rt.dir
       --su-dir ${CMAKE_BINARY_DIR}/control_core/CMakeFiles/wmm_core.dir
       --out $<TARGET_FILE_DIR:${name}>/${name}.sizes.txt
     VERBATIM)
 endfunction()
 
 # Stack figures need the call graph of everything the images run.
-target_compile_options(wmm_fw PRIVATE -fstack-usage -fcallgraph-info=su)
-target_compile_options(wmm_core PRIVATE -fstack-usage -fcallgraph-info=su)
+foreach(t wmm_fw wmm_core wmm_rt wmm_semihost)
+  target_compile_options(${t} PRIVATE -fstack-usage -fcallgraph-info=su)
+endforeach()
 
 wmm_firmware_image(wmm_qemu qemu/main.cpp)
 target_link_libraries(wmm_qemu PRIVATE wmm_semihost)

@@ -7,6 +7,7 @@ enum : std::uint32_t {
   SYS_CLOSE = 0x02,
   SYS_WRITE = 0x05,
   SYS_READ = 0x06,
+  SYS_GET_CMDLINE = 0x15,
   SYS_EXIT_EXTENDED = 0x20,
 };
 constexpr std::uint32_t kAdpStoppedApplicationExit = 0x20026;
@@ -47,6 +48,12 @@ std::size_t semihost_write_fd(int fd, const void* buf, std::size_t len) {
                                  reinterpret_cast<std::uintptr_t>(buf),
                                  static_cast<std::uint32_t>(len)};
   return semihost_call(SYS_WRITE, args);
+}
+
+int semihost_cmdline(char* buf, std::size_t len) {
+  std::uint32_t args[2] = {reinterpret_cast<std::uintptr_t>(buf), static_cast<std::uint32_t>(len)};
+  if (semihost_call(SYS_GET_CMDLINE, args) != 0u) return -1;
+  return static_cast<int>(args[1]);
 }
 
 void semihost_close(int fd) {

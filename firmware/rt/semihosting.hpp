@@ -17,6 +17,9 @@ int semihost_open(const char* path, int mode);
 std::size_t semihost_read(int fd, void* buf, std::size_t len);
 std::size_t semihost_write_fd(int fd, const void* buf, std::size_t len);
 void semihost_close(int fd);
+// The command line QEMU passes (-semihosting-config ...,arg=A,arg=B gives "A B"), NUL-terminated
+// in buf; returns its length, or -1 if it does not fit or there is none.
+int semihost_cmdline(char* buf, std::size_t len);
 
 // Small formatter helpers (no printf: it would pull in far more than we want).
 void print_u32(std::uint32_t v);

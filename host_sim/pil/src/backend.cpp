@@ -59,7 +59,7 @@ std::string PilBackend::report() const {
   const Stats& s = session_.stats();
   std::ostringstream o;
   o.setf(std::ios::fixed);
-  o.precision(1);
+  o.precision(2);
   o << "pil: " << s.ticks << " ticks in " << s.wall_seconds << " s = "
     << (s.wall_seconds > 0 ? s.ticks / s.wall_seconds : 0.0) << " ticks/s (" << session_.build_id() << ")";
   if (s.have_firmware_status) {

@@ -52,10 +52,16 @@ int main(int argc, char** argv) {
   app.add_option("scenario", scenario, "scenario file")->required();
   app.add_option("--firmware", opt.firmware, "QEMU firmware image (default " + opt.firmware + ")");
   app.add_option("--qemu", opt.qemu, "QEMU executable");
+  std::string transport = "semihost";
+  app.add_option("--transport", transport, "PIL link: semihost (fast) or usart (USART1 as on the board)")
+      ->check(CLI::IsMember({"semihost", "usart"}));
   app.add_option("--wheel-law", law, "override the scenario's wheel law")->check(CLI::IsMember({"paper", "pe", "frozen"}));
   app.add_option("--duration", duration, "override the scenario's duration (s)")->check(CLI::PositiveNumber);
   app.add_option("--out", out_dir, "write sil.raw.csv and pil.raw.csv into this folder");
+  bool perturb = false;
+  app.add_flag("--perturb-pil", perturb, "give the firmware L1_hat(0) one LSB off (the comparison must then fail)");
   CLI11_PARSE(app, argc, argv);
+  opt.transport = transport == "usart" ? wmm::pil::Transport::usart : wmm::pil::Transport::semihost;
   try {
     wmm::sim::Scenario sc = wmm::sim::load_scenario(scenario);
     if (law == "paper") sc.wheel_law = wmm::sim::WheelLaw::paper;
@@ -68,7 +74,9 @@ int main(int argc, char** argv) {
     std::vector<RawOutputs> b;
     std::string report;
     {
-      wmm::pil::PilBackend pil(sc, opt);
+      wmm::core::Config cfg = wmm::sim::core_config(sc);
+      if (perturb) cfg.initial.links[0] = wmm::core::Length::from_raw(cfg.initial.links[0].raw() + 1);
+      wmm::pil::PilBackend pil(cfg, opt);
       b = collect(sc, pil, "PIL");
       report = pil.report();
     }

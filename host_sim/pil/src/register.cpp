@@ -37,6 +37,13 @@ const bool registered = [] {
     run.add_flag_callback("--pil", [&controller] { controller = "pil"; }, "run the firmware under QEMU (same as -c pil)");
     run.add_option("--firmware", options().firmware, "firmware image for --pil (default " + options().firmware + ")");
     run.add_option("--qemu", options().qemu, "QEMU for --pil (default qemu-system-arm)");
+    run.add_option_function<std::string>(
+           "--pil-transport",
+           [](const std::string& t) {
+             options().transport = t == "usart" ? wmm::pil::Transport::usart : wmm::pil::Transport::semihost;
+           },
+           "PIL link: semihost (default, fast) or usart (USART1 as on the board)")
+        ->check(CLI::IsMember({"semihost", "usart"}));
   });
   return true;
 }();

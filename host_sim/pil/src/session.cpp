@@ -5,10 +5,12 @@
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <sys/un.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cerrno>
@@ -111,57 +113,33 @@ Session::Session(const core::Config& config, const Options& options) : options_(
   socket_path_ = dir_ + "/usart1.sock";
   log_path_ = options_.log_path.empty() ? dir_ + "/qemu.log" : options_.log_path;
   try {
-    listen_fd_ = socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
-    if (listen_fd_ < 0) fail(errno_text("socket"));
-    sockaddr_un addr{};
-    addr.sun_family = AF_UNIX;
-    std::strncpy(addr.sun_path, socket_path_.c_str(), sizeof addr.sun_path - 1);
-    if (bind(listen_fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) fail(errno_text("bind"));
-    if (listen(listen_fd_, 1) != 0) fail(errno_text("listen"));
-
     install_signal_handlers();
-    const std::string chardev = "socket,id=usart1,path=" + socket_path_;
     std::vector<std::string> args = {options_.qemu, "-M", "netduinoplus2", "-display", "none", "-monitor", "none",
-                                     "-nodefaults", "-chardev", chardev, "-serial", "chardev:usart1",
-                                     "-semihosting-config", "enable=on,target=native", "-kernel", options_.firmware};
-    const int log_fd = open(log_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (log_fd < 0) fail(errno_text(("open " + log_path_).c_str()));
-    const pid_t parent = getpid();
-    const pid_t pid = fork();
-    if (pid < 0) fail(errno_text("fork"));
-    if (pid == 0) {
-      prctl(PR_SET_PDEATHSIG, SIGKILL);  // dies with us, even on SIGKILL
-      if (getppid() != parent) _exit(127);
-      dup2(log_fd, STDOUT_FILENO);
-      dup2(log_fd, STDERR_FILENO);
-      std::vector<char*> argv;
-      for (auto& a : args) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      execvp(argv[0], argv.data());
-      dprintf(log_fd, "exec %s: %s\n", argv[0], std::strerror(errno));
-      _exit(127);
-    }
-    close(log_fd);
-    pid_ = pid;
-    register_child(pid);
-
-    // Accept QEMU's connection, watching for it dying first.
-    const auto deadline = std::chrono::steady_clock::now() + options_.start_timeout;
-    while (fd_ < 0) {
-      pollfd p{listen_fd_, POLLIN, 0};
-      const int r = poll(&p, 1, 50);
-      if (r > 0) {
-        fd_ = accept4(listen_fd_, nullptr, nullptr, SOCK_CLOEXEC);
-        if (fd_ < 0) fail(errno_text("accept"));
-        break;
-      }
-      int status = 0;
-      if (waitpid(pid_, &status, WNOHANG) == pid_) {
-        unregister_child(pid_);
-        pid_ = -1;
-        fail("QEMU exited before connecting to the link (status " + std::to_string(status) + ")");
-      }
-      if (std::chrono::steady_clock::now() > deadline) fail("QEMU did not connect within the start timeout");
+                                     "-nodefaults", "-kernel", options_.firmware};
+    if (options_.transport == Transport::semihost) {
+      // FIFOs opened read-write here, so that neither side's open() waits for the other.
+      fifo_in_ = dir_ + "/to-firmware";
+      fifo_out_ = dir_ + "/from-firmware";
+      if (mkfifo(fifo_in_.c_str(), 0600) != 0 || mkfifo(fifo_out_.c_str(), 0600) != 0) fail(errno_text("mkfifo"));
+      out_fd_ = open(fifo_in_.c_str(), O_RDWR | O_CLOEXEC);
+      fd_ = open(fifo_out_.c_str(), O_RDWR | O_CLOEXEC);
+      if (out_fd_ < 0 || fd_ < 0) fail(errno_text("open fifo"));
+      args.insert(args.end(), {"-semihosting-config",
+                               "enable=on,target=native,arg=wmm,arg=semihost,arg=" + fifo_in_ + ",arg=" + fifo_out_});
+      start_qemu(args);
+    } else {
+      listen_fd_ = socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+      if (listen_fd_ < 0) fail(errno_text("socket"));
+      sockaddr_un addr{};
+      addr.sun_family = AF_UNIX;
+      std::strncpy(addr.sun_path, socket_path_.c_str(), sizeof addr.sun_path - 1);
+      if (bind(listen_fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) fail(errno_text("bind"));
+      if (listen(listen_fd_, 1) != 0) fail(errno_text("listen"));
+      args.insert(args.end(), {"-chardev", "socket,id=usart1,path=" + socket_path_, "-serial", "chardev:usart1",
+                               "-semihosting-config", "enable=on,target=native"});
+      start_qemu(args);
+      connect_usart();
+      out_fd_ = fd_;
     }
 
     // The firmware announces itself once its receiver is on; then the config, then "configured".
@@ -170,7 +148,7 @@ Session::Session(const core::Config& config, const Options& options) : options_(
     if (!wire::decode_payload(f, hello)) fail("expected Hello, got message type " + std::to_string(int(f.type)));
     build_id_.assign(hello.build_id.data(), strnlen(hello.build_id.data(), hello.build_id.size()));
     const std::uint8_t sync = 0;
-    if (::send(fd_, &sync, 1, MSG_NOSIGNAL) != 1) fail(errno_text("send"));  // resync delimiter
+    if (::write(out_fd_, &sync, 1) != 1) fail(errno_text("write"));  // resync delimiter
     send(config);
     f = receive(options_.start_timeout, "the firmware's reply to the config");
     if (f.type == wire::MsgType::error) {
@@ -185,19 +163,72 @@ Session::Session(const core::Config& config, const Options& options) : options_(
   }
 }
 
+void Session::start_qemu(const std::vector<std::string>& args_in) {
+  std::vector<std::string> args = args_in;
+  const int log_fd = open(log_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (log_fd < 0) fail(errno_text(("open " + log_path_).c_str()));
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid < 0) fail(errno_text("fork"));
+  if (pid == 0) {
+    prctl(PR_SET_PDEATHSIG, SIGKILL);  // dies with us, even on SIGKILL
+    if (getppid() != parent) _exit(127);
+    dup2(log_fd, STDOUT_FILENO);
+    dup2(log_fd, STDERR_FILENO);
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execvp(argv[0], argv.data());
+    dprintf(log_fd, "exec %s: %s\n", argv[0], std::strerror(errno));
+    _exit(127);
+  }
+  close(log_fd);
+  pid_ = pid;
+  register_child(pid);
+}
+
+bool Session::qemu_exited(std::string& why) {
+  int status = 0;
+  if (pid_ <= 0 || waitpid(pid_, &status, WNOHANG) != pid_) return false;
+  unregister_child(pid_);
+  pid_ = -1;
+  why = WIFEXITED(status) ? "QEMU exited with status " + std::to_string(WEXITSTATUS(status))
+                          : "QEMU was killed by signal " + std::to_string(WTERMSIG(status));
+  return true;
+}
+
+void Session::connect_usart() {
+  // Accept QEMU's connection to the USART1 socket, watching for it dying first.
+  const auto deadline = std::chrono::steady_clock::now() + options_.start_timeout;
+  while (fd_ < 0) {
+    pollfd p{listen_fd_, POLLIN, 0};
+    if (poll(&p, 1, 50) > 0) {
+      fd_ = accept4(listen_fd_, nullptr, nullptr, SOCK_CLOEXEC);
+      if (fd_ < 0) fail(errno_text("accept"));
+      return;
+    }
+    std::string why;
+    if (qemu_exited(why)) fail(why + " before connecting to the link");
+    if (std::chrono::steady_clock::now() > deadline) fail("QEMU did not connect within the start timeout");
+  }
+}
+
 Session::~Session() { stop(); }
 
 void Session::stop() {
+  if (out_fd_ >= 0 && out_fd_ != fd_) close(out_fd_);
   if (fd_ >= 0) close(fd_);
   if (listen_fd_ >= 0) close(listen_fd_);
-  fd_ = listen_fd_ = -1;
+  fd_ = listen_fd_ = out_fd_ = -1;
   if (pid_ > 0) {
     kill(pid_, SIGKILL);
     waitpid(pid_, nullptr, 0);
     unregister_child(pid_);
     pid_ = -1;
   }
-  if (!socket_path_.empty()) unlink(socket_path_.c_str());
+  for (const std::string& f : {socket_path_, fifo_in_, fifo_out_}) {
+    if (!f.empty()) unlink(f.c_str());
+  }
   if (options_.log_path.empty() && !log_path_.empty()) unlink(log_path_.c_str());
   if (!dir_.empty()) rmdir(dir_.c_str());
   socket_path_.clear();
@@ -217,7 +248,7 @@ void Session::send(const M& msg) {
   tx_seq_ = static_cast<std::uint16_t>(tx_seq_ + 1u);
   std::size_t done = 0;
   while (done < n) {
-    const ssize_t w = ::send(fd_, buf.data() + done, n - done, MSG_NOSIGNAL);
+    const ssize_t w = ::write(out_fd_, buf.data() + done, n - done);
     if (w < 0 && errno == EINTR) continue;
     if (w <= 0) fail(errno_text("send to the firmware"));
     done += static_cast<std::size_t>(w);
@@ -226,51 +257,59 @@ void Session::send(const M& msg) {
 
 wire::FrameView Session::receive(std::chrono::milliseconds timeout, const char* waiting_for) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
-  std::array<std::uint8_t, 512> buf{};
   for (;;) {
+    while (pending_pos_ < pending_.size()) {
+      const std::uint32_t before = decoder_.errors().total();
+      const bool done = decoder_.push(pending_[pending_pos_++]);
+      if (decoder_.errors().total() != before) {
+        const wire::DecodeErrors& e = decoder_.errors();
+        fail("corrupted frame from the firmware (crc " + std::to_string(e.crc) + ", cobs " + std::to_string(e.cobs) +
+             ", truncated " + std::to_string(e.truncated) + ", length " + std::to_string(e.length) + ", version " +
+             std::to_string(e.version) + ", type " + std::to_string(e.unknown_type) + ", overflow " +
+             std::to_string(e.overflow) + ") while waiting for " + waiting_for);
+      }
+      if (!done) continue;
+      const wire::FrameView f = decoder_.frame();
+      const std::uint16_t expected = rx_seq_.expected();
+      switch (rx_seq_.accept(f.seq)) {
+        case wire::SeqVerdict::in_order: break;
+        case wire::SeqVerdict::duplicate: fail("duplicate frame from the firmware (seq " + std::to_string(f.seq) + ")");
+        case wire::SeqVerdict::gap:
+          fail("lost frames from the firmware: expected seq " + std::to_string(expected) + ", got " + std::to_string(f.seq));
+      }
+      if (f.type == wire::MsgType::status) {
+        if (wire::decode_payload(f, stats_.firmware)) stats_.have_firmware_status = true;
+        continue;
+      }
+      if (f.type == wire::MsgType::error) {
+        wire::ErrorReport e;
+        if (wire::decode_payload(f, e) && e.code != wire::ErrorCode::bad_config) {
+          fail("the firmware reported " + describe(e) + " while the host waited for " + waiting_for);
+        }
+      }
+      return f;
+    }
+    pending_.clear();
+    pending_pos_ = 0;
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) fail(std::string("timeout waiting for ") + waiting_for);
     pollfd p{fd_, POLLIN, 0};
-    const int r = poll(&p, 1, static_cast<int>(left.count()));
+    const int r = poll(&p, 1, static_cast<int>(std::min<long>(left.count(), 100)));
     if (r < 0 && errno == EINTR) continue;
     if (r < 0) fail(errno_text("poll"));
-    if (r == 0) continue;
-    // One byte at a time is enough here: frames end in 0x00, and we must stop right there.
-    const ssize_t n = recv(fd_, buf.data(), 1, 0);
-    if (n == 0) fail(std::string("the firmware closed the link while waiting for ") + waiting_for);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      fail(errno_text("recv"));
-    }
-    const std::uint32_t before = decoder_.errors().total();
-    const bool done = decoder_.push(buf[0]);
-    if (decoder_.errors().total() != before) {
-      const wire::DecodeErrors& e = decoder_.errors();
-      fail("corrupted frame from the firmware (crc " + std::to_string(e.crc) + ", cobs " + std::to_string(e.cobs) +
-           ", truncated " + std::to_string(e.truncated) + ", length " + std::to_string(e.length) + ", version " +
-           std::to_string(e.version) + ", type " + std::to_string(e.unknown_type) + ", overflow " +
-           std::to_string(e.overflow) + ")");
-    }
-    if (!done) continue;
-    const wire::FrameView f = decoder_.frame();
-    const std::uint16_t expected = rx_seq_.expected();
-    switch (rx_seq_.accept(f.seq)) {
-      case wire::SeqVerdict::in_order: break;
-      case wire::SeqVerdict::duplicate: fail("duplicate frame from the firmware (seq " + std::to_string(f.seq) + ")");
-      case wire::SeqVerdict::gap:
-        fail("lost frames from the firmware: expected seq " + std::to_string(expected) + ", got " + std::to_string(f.seq));
-    }
-    if (f.type == wire::MsgType::status) {
-      if (wire::decode_payload(f, stats_.firmware)) stats_.have_firmware_status = true;
+    if (r == 0) {
+      std::string why;
+      if (qemu_exited(why)) fail(why + " while the host waited for " + waiting_for);
       continue;
     }
-    if (f.type == wire::MsgType::error) {
-      wire::ErrorReport e;
-      if (wire::decode_payload(f, e) && e.code != wire::ErrorCode::bad_config) {
-        fail("the firmware reported " + describe(e) + " while the host waited for " + waiting_for);
-      }
+    std::array<std::uint8_t, 4096> buf{};
+    const ssize_t n = ::read(fd_, buf.data(), buf.size());
+    if (n == 0) fail(std::string("the firmware closed the link while the host waited for ") + waiting_for);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      fail(errno_text("read"));
     }
-    return f;
+    pending_.assign(buf.begin(), buf.begin() + n);
   }
 }
 

@@ -15,9 +15,14 @@
 
 namespace wmm::pil {
 
+// How frames travel: USART1 (the board's link, as QEMU models it: ~20 KB/s) or semihosting
+// reads/writes on two FIFOs (a frame per call, much faster; the same HostLink in the firmware).
+enum class Transport { usart, semihost };
+
 struct Options {
   std::string firmware;                  // ELF image (wmm_qemu.elf)
   std::string qemu = "qemu-system-arm";  // the emulator to run
+  Transport transport = Transport::semihost;
   std::chrono::milliseconds start_timeout{10'000};  // QEMU connects and the firmware says Hello
   std::chrono::milliseconds tick_timeout{2'000};    // one actuator frame
   std::string log_path;                  // QEMU's stdout/stderr; empty: a file in the temp folder
@@ -58,12 +63,19 @@ class Session {
   wire::FrameView receive(std::chrono::milliseconds timeout, const char* waiting_for);
   [[noreturn]] void fail(const std::string& what);
   void stop();
+  void start_qemu(const std::vector<std::string>& args);
+  void connect_usart();
+  [[nodiscard]] bool qemu_exited(std::string& why);
 
   Options options_;
   std::string dir_, socket_path_, log_path_, build_id_;
-  int listen_fd_ = -1, fd_ = -1;
+  int listen_fd_ = -1, fd_ = -1;  // fd_: the firmware's bytes arrive here
+  int out_fd_ = -1;                // and ours leave here (== fd_ for the socket)
+  std::string fifo_in_, fifo_out_;
   int pid_ = -1;
   wire::FrameDecoder decoder_;
+  std::vector<std::uint8_t> pending_;  // bytes read but not yet decoded
+  std::size_t pending_pos_ = 0;
   wire::SequenceCheck rx_seq_;
   std::uint16_t tx_seq_ = 0;
   Stats stats_{};

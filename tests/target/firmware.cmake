@@ -1,0 +1,41 @@
+# Firmware suite on the m4 build: processor-in-the-loop. The host preset's wmm-pil-compare
+# runs a scenario with the SIL fixed backend and with the wmm_qemu image under QEMU and fails
+# unless every tick's RawOutputs match bit for bit.
+if(NOT WMM_FW_IMAGES)
+  return()
+endif()
+set(_pil_compare ${WMM_HOST_BUILD_DIR}/host_sim/pil/wmm-pil-compare)
+set(_scenarios ${CMAKE_SOURCE_DIR}/scenarios)
+
+# Full scenarios over the semihosting transport (fast).
+foreach(case "paper-straight;paper" "paper-straight;pe" "arc-left;paper" "arc-left;pe")
+  list(GET case 0 scenario)
+  list(GET case 1 law)
+  add_test(NAME pil.identity.${scenario}.${law}
+    COMMAND ${_pil_compare} ${_scenarios}/${scenario}.json --wheel-law ${law} --firmware $<TARGET_FILE:wmm_qemu>)
+  set_tests_properties(pil.identity.${scenario}.${law} PROPERTIES
+    TIMEOUT 120 LABELS "qemu;identity;pil" PASS_REGULAR_EXPRESSION "SIL and PIL identical")
+endforeach()
+
+# The board's transport, USART1 (~150 ticks/s under QEMU): a short run of the same comparison.
+add_test(NAME pil.identity.usart.paper-straight
+  COMMAND ${_pil_compare} ${_scenarios}/paper-straight.json --duration 2 --transport usart
+          --firmware $<TARGET_FILE:wmm_qemu>)
+set_tests_properties(pil.identity.usart.paper-straight PROPERTIES
+  TIMEOUT 120 LABELS "qemu;identity;pil" PASS_REGULAR_EXPRESSION "SIL and PIL identical")
+
+# The comparison can fail: one LSB of one initial estimate must show up.
+add_test(NAME pil.detects_difference
+  COMMAND ${_pil_compare} ${_scenarios}/paper-straight.json --duration 2 --perturb-pil --firmware $<TARGET_FILE:wmm_qemu>)
+set_tests_properties(pil.detects_difference PROPERTIES
+  TIMEOUT 60 LABELS "qemu;pil" PASS_REGULAR_EXPRESSION "SIL and PIL DIFFER")
+
+# An image that never speaks the protocol (the smoke test exits at once): a clear error.
+add_test(NAME pil.firmware_exits_early
+  COMMAND ${_pil_compare} ${_scenarios}/paper-straight.json --duration 1 --firmware $<TARGET_FILE:target_smoke>)
+set_tests_properties(pil.firmware_exits_early PROPERTIES
+  TIMEOUT 60 LABELS "qemu;pil" PASS_REGULAR_EXPRESSION "QEMU exited with status 0 while the host waited for the firmware's Hello")
+add_test(NAME pil.missing_firmware
+  COMMAND ${_pil_compare} ${_scenarios}/paper-straight.json --duration 1 --firmware ${CMAKE_BINARY_DIR}/no-such.elf)
+set_tests_properties(pil.missing_firmware PROPERTIES
+  TIMEOUT 30 LABELS "pil" PASS_REGULAR_EXPRESSION "firmware image '.*no-such.elf' not found")
