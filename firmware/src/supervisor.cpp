@@ -51,6 +51,7 @@ Command Supervisor::begin_tick(const TickStatus& s) {
     if (s.overrun_fault) enter(State::fault, Cause::overrun);
     else if (s.link_fault) enter(State::fault, Cause::link);
   }
+  if (state_ == State::safe_stop && s.clear_request && !s.stop_request) enter(State::idle);
   // Transitions cascade within one tick, so a valid, configured first tick already tracks.
   if (state_ == State::boot && s.configured) enter(State::idle);
   if (state_ == State::idle && sensors_ok(s)) enter(State::armed);
@@ -67,7 +68,6 @@ Command Supervisor::begin_tick(const TickStatus& s) {
     if (s.stop_request) enter(State::safe_stop, Cause::stop_request);
     else if (!sensors_ok(s)) enter(State::safe_stop, Cause::sensor_invalid);
   }
-  if (state_ == State::safe_stop && s.clear_request && !s.stop_request) enter(State::idle);
 
   Command c;
   c.step_controller = state_ == State::tracking;
