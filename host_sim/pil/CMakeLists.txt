@@ -16,3 +16,7 @@ endif()
 # SIL and PIL on one scenario, tick by tick (the identity test's driver).
 add_executable(wmm-pil-compare src/compare_main.cpp)
 target_link_libraries(wmm-pil-compare PRIVATE wmm_pil wmm_warnings)
+
+# Decodes wire-format captures (board telemetry, the board-image smoke test under QEMU).
+add_executable(wmm-wire-dump src/wire_dump.cpp)
+target_link_libraries(wmm-wire-dump PRIVATE wmm_wire wmm_warnings)

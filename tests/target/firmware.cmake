@@ -39,3 +39,12 @@ add_test(NAME pil.missing_firmware
   COMMAND ${_pil_compare} ${_scenarios}/paper-straight.json --duration 1 --firmware ${CMAKE_BINARY_DIR}/no-such.elf)
 set_tests_properties(pil.missing_firmware PROPERTIES
   TIMEOUT 30 LABELS "pil" PASS_REGULAR_EXPRESSION "firmware image '.*no-such.elf' not found")
+
+# The board image boots under QEMU (clock set-up gives up on the unmodelled RCC) and reports
+# idle over USART1: no seam tracker, so it must never track or light the torch.
+add_test(NAME firmware.board_boots_idle_under_qemu
+  COMMAND ${CMAKE_COMMAND} -DQEMU=${WMM_QEMU} -DIMAGE=$<TARGET_FILE:wmm_board>
+          -DDUMP=${WMM_HOST_BUILD_DIR}/host_sim/pil/wmm-wire-dump -DOUT=${CMAKE_CURRENT_BINARY_DIR}/board_usart1.bin
+          -P ${CMAKE_SOURCE_DIR}/firmware/board_smoke.cmake)
+set_tests_properties(firmware.board_boots_idle_under_qemu PROPERTIES TIMEOUT 60 LABELS qemu
+  PASS_REGULAR_EXPRESSION "summary: hello 1 configured 1 actuator [1-9][0-9]* status [0-9]+ error 0 boot 0 idle [1-9][0-9]* armed 0 tracking 0 safe_stop 0 fault 0 torch_on 0 decoder_errors 0 lost 0 duplicates 0")
