@@ -74,7 +74,10 @@ def main():
     flash = sum(sec.get(s, 0) for s in (".isr_vector", ".text", ".ARM.exidx", ".data"))
     ram = sec.get(".data", 0) + sec.get(".bss", 0)
     frames, edges = parse_callgraphs(a.su_dir)
-    roots = [n for n in frames if n == "main" or n.endswith("_Handler") or n.endswith("_IRQHandler")]
+    # Reset_Handler runs main on the main stack; every other handler may interrupt it there.
+    roots = [n for n in frames if n == "Reset_Handler" or n.endswith("_Handler") or n.endswith("_IRQHandler")]
+    if "Reset_Handler" not in frames:
+        sys.exit("size_report: no call graph for Reset_Handler (was the runtime built with -fcallgraph-info?)")
     lines = [f"image {os.path.basename(a.elf)}",
              f"flash {flash} bytes (.isr_vector + .text + .ARM.exidx + .data)",
              f"static RAM {ram} bytes (.data {sec.get('.data', 0)} + .bss {sec.get('.bss', 0)})"]
@@ -83,7 +86,7 @@ def main():
     for r in sorted(roots):
         unknown = set()
         w = worst(r, frames, edges, unknown)
-        if r == "main":
+        if r == "Reset_Handler":
             main_worst = w
         else:
             isr_worst = max(isr_worst, w)
@@ -91,7 +94,7 @@ def main():
         lines.append(f"stack from {r}: {w} bytes{note}")
     # An interrupt stacks 8 words (26 with the FPU context) on top of the deepest main path.
     lines.append(f"worst stack (static analysis): {main_worst + isr_worst + 104} bytes "
-                 f"(main {main_worst} + deepest handler {isr_worst} + 104 exception frame)")
+                 f"(reset/main path {main_worst} + deepest interrupt handler {isr_worst} + 104 exception frame with FPU context)")
     text = "\n".join(lines) + "\n"
     with open(a.out, "w", encoding="utf-8") as f:
         f.write(text)

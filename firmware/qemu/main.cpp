@@ -76,6 +76,33 @@ template <class Serial>
   }
 }
 
+// USART1 that sleeps in WFI while no byte is there, instead of spinning on SR: under QEMU the
+// spinning vCPU starves the I/O thread that delivers the next byte. Interrupts stay masked
+// (PRIMASK): a pending USART1 interrupt only wakes the core, and is cleared before sleeping.
+class SleepingUsart {
+ public:
+  explicit SleepingUsart(st::Usart<>& u) : u_(u) {}
+  void start() {
+    asm volatile("cpsid i" ::: "memory");
+    u_.enable_rx_interrupt();
+    *kNvicIser1 = kUsart1Bit;
+  }
+  void write(const std::uint8_t* p, std::size_t n) { u_.write(p, n); }
+  bool read(std::uint8_t& b) {
+    if (u_.read(b)) return true;
+    *kNvicIcpr1 = kUsart1Bit;  // forget the last byte's wake-up...
+    if (u_.read(b)) return true;  // ...but not one that came meanwhile
+    asm volatile("dsb\n\twfi" ::: "memory");
+    return u_.read(b);
+  }
+
+ private:
+  static inline volatile std::uint32_t* const kNvicIser1 = reinterpret_cast<volatile std::uint32_t*>(0xE000E104u);
+  static inline volatile std::uint32_t* const kNvicIcpr1 = reinterpret_cast<volatile std::uint32_t*>(0xE000E284u);
+  static constexpr std::uint32_t kUsart1Bit = 1u << (37 - 32);  // USART1 is IRQ 37
+  st::Usart<>& u_;
+};
+
 // "wmm semihost IN OUT": splits the command line in place; true if it asks for semihosting.
 bool semihost_paths(char* line, const char*& in, const char*& out) {
   const char* words[4] = {};
@@ -110,5 +137,7 @@ int main() {
   }
   static st::Usart<> uart(st::block<st::UsartRegs>(st::addr::kUsart1));
   uart.start(84'000'000u, 115'200u);  // QEMU ignores the rate; the board would not
-  serve(uart, cycles);
+  static SleepingUsart link_uart(uart);
+  link_uart.start();
+  serve(link_uart, cycles);
 }

@@ -17,9 +17,9 @@ foreach(case "paper-straight;paper" "paper-straight;pe" "arc-left;paper" "arc-le
     TIMEOUT 120 LABELS "qemu;identity;pil" PASS_REGULAR_EXPRESSION "SIL and PIL identical")
 endforeach()
 
-# The board's transport, USART1 (~150 ticks/s under QEMU): a short run of the same comparison.
+# The board's transport, USART1 (~250 ticks/s under QEMU): a short run of the same comparison.
 add_test(NAME pil.identity.usart.paper-straight
-  COMMAND ${_pil_compare} ${_scenarios}/paper-straight.json --duration 2 --transport usart
+  COMMAND ${_pil_compare} ${_scenarios}/paper-straight.json --duration 10 --transport usart
           --firmware $<TARGET_FILE:wmm_qemu>)
 set_tests_properties(pil.identity.usart.paper-straight PROPERTIES
   TIMEOUT 120 LABELS "qemu;identity;pil" PASS_REGULAR_EXPRESSION "SIL and PIL identical")

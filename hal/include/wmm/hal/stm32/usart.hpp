@@ -9,7 +9,7 @@ namespace wmm::hal::stm32 {
 
 namespace usart_bits {
 constexpr std::uint32_t kSrOre = 1u << 3, kSrRxne = 1u << 5, kSrTc = 1u << 6, kSrTxe = 1u << 7;
-constexpr std::uint32_t kCr1Re = 1u << 2, kCr1Te = 1u << 3, kCr1Ue = 1u << 13;
+constexpr std::uint32_t kCr1Re = 1u << 2, kCr1Te = 1u << 3, kCr1Rxneie = 1u << 5, kCr1Ue = 1u << 13;
 }  // namespace usart_bits
 
 template <class Bus = Mmio>
@@ -42,6 +42,9 @@ class Usart {
     b = static_cast<std::uint8_t>(Bus::read(r_.DR) & 0xFFu);
     return true;
   }
+
+  // RXNE raises the USART's interrupt line, so that a core sleeping in WFI wakes on a byte.
+  void enable_rx_interrupt() { Bus::write(r_.CR1, Bus::read(r_.CR1) | usart_bits::kCr1Rxneie); }
 
   [[nodiscard]] std::uint32_t overruns() const { return overruns_; }
 

@@ -16,7 +16,8 @@ template <class Bus = Mmio>
 class HBridgePwm {
  public:
   // timer_hz / pwm_hz counts per PWM period (168 MHz / 20 kHz = 8400).
-  HBridgePwm(TimRegs& t, std::uint32_t timer_hz, std::uint32_t pwm_hz) : t_(t), top_(timer_hz / pwm_hz) {}
+  HBridgePwm(TimRegs& t, std::uint32_t timer_hz, std::uint32_t pwm_hz)
+      : t_(t), top_(timer_hz / pwm_hz > 0xFFFFu ? 0xFFFFu : timer_hz / pwm_hz) {}
 
   void start() {
     using namespace tim_bits;
@@ -38,7 +39,8 @@ class HBridgePwm {
     if (d > kDutyFull) d = kDutyFull;
     if (d < -kDutyFull) d = -kDutyFull;
     const std::uint32_t mag = static_cast<std::uint32_t>(d < 0 ? -d : d);
-    const std::uint32_t cmp = static_cast<std::uint32_t>((std::uint64_t{mag} * top_) / kDutyFull);
+    // mag ≤ 10^4 and top ≤ 2^16 keep the product in 32 bits: no 64-bit division in the ISR.
+    const std::uint32_t cmp = (mag * top_) / static_cast<std::uint32_t>(kDutyFull);
     set_pair(wheel, d >= 0 ? cmp : 0u, d >= 0 ? 0u : cmp);
   }
   void brake(std::size_t wheel) { set_pair(wheel, top_, top_); }
