@@ -1,0 +1,143 @@
+// QEMU netduinoplus2 image for processor-in-the-loop: the board's application tick, with the
+// sensors and actuators behind the host link (lockstep: one sensor frame in, one actuator
+// frame out). The link is USART1, or semihosting files when QEMU's semihosting command line
+// reads "wmm semihost IN OUT" (the faster transport). QEMU does not model the RCC, so there
+// is no clock set-up to do.
+#include <cstring>
+
+#include "semihosting.hpp"
+#include "wmm/core/controller.hpp"
+#include "wmm/fw/build_id.hpp"
+#include "wmm/fw/control_app.hpp"
+#include "wmm/fw/tick_monitor.hpp"
+#include "wmm/hal/link/host_link.hpp"
+#include "wmm/hal/link/semihost_serial.hpp"
+#include "wmm/hal/stm32/timing.hpp"
+#include "wmm/hal/stm32/usart.hpp"
+
+namespace {
+
+using namespace wmm;
+namespace st = hal::stm32;
+
+constexpr std::uint32_t kStatusEvery = 100;        // ticks between Status frames
+constexpr std::uint32_t kTim2Hz = 1'000'000'000u;  // QEMU's STM32 timers count at 1 GHz virtual
+
+template <class Serial>
+[[noreturn]] void serve(Serial& serial, st::TimerCycleCounter<>& cycles) {
+  static hal::HostLink<Serial> link(serial);
+  static hal::FrameHal hal(link.sensor());
+  fw::SupervisorLimits limits;
+  limits.auto_start = true;  // the host's scenario starts at tick 0
+  static fw::ControlApp<hal::FrameHal> app(hal, limits);
+  fw::TickMonitor monitor(fw::TickTiming{});  // lockstep: the host paces the ticks
+
+  wire::Hello hello{fw::build_id(), 0, 0};
+  link.send(hello);  // the receiver is on: the host may talk now
+
+  std::uint32_t ticks = 0;
+  fw::State reported = fw::State::boot;
+  for (;;) {
+    switch (link.poll()) {
+      case hal::LinkEvent::config: {
+        const core::ConfigError err = core::validate(link.config());
+        if (err != core::ConfigError::kOk) {
+          link.send(wire::ErrorReport{wire::ErrorCode::bad_config, 0, 0, static_cast<std::uint32_t>(err)});
+          break;
+        }
+        app.configure(link.config());
+        hello.configured = 1;
+        hello.state = static_cast<std::uint8_t>(app.supervisor().state());
+        link.send(hello);
+        break;
+      }
+      case hal::LinkEvent::sensor: {
+        monitor.tick_started(cycles.now());
+        fw::TickStatus status;
+        status.link_fault = link.fault();
+        status.overrun_fault = monitor.fault();
+        const wire::ActuatorFrame& f = app.tick(link.sensor().tick, status, link.fault() ? wire::kFwLinkError : 0u);
+        monitor.tick_finished(cycles.now());
+        const fw::State now = app.supervisor().state();
+        if (now != reported && (now == fw::State::safe_stop || now == fw::State::fault)) {
+          link.send(wire::ErrorReport{wire::ErrorCode::fault, 0, 0, static_cast<std::uint32_t>(app.supervisor().cause())});
+        }
+        reported = now;
+        link.send(f);
+        if (++ticks % kStatusEvery == 0u) {
+          const wire::DecodeErrors& e = link.errors();
+          link.send(wire::Status{ticks, wmm_rt_stack_used(), monitor.worst_duration(), monitor.overruns(),
+                                 e.total() + link.sequence().gaps() + link.sequence().duplicates(), kTim2Hz});
+        }
+        break;
+      }
+      case hal::LinkEvent::none: break;
+    }
+  }
+}
+
+// USART1 that sleeps in WFI while no byte is there, instead of spinning on SR: under QEMU the
+// spinning vCPU starves the I/O thread that delivers the next byte. Interrupts stay masked
+// (PRIMASK): a pending USART1 interrupt only wakes the core, and is cleared before sleeping.
+class SleepingUsart {
+ public:
+  explicit SleepingUsart(st::Usart<>& u) : u_(u) {}
+  void start() {
+    asm volatile("cpsid i" ::: "memory");
+    u_.enable_rx_interrupt();
+    *kNvicIser1 = kUsart1Bit;
+  }
+  void write(const std::uint8_t* p, std::size_t n) { u_.write(p, n); }
+  bool read(std::uint8_t& b) {
+    if (u_.read(b)) return true;
+    *kNvicIcpr1 = kUsart1Bit;  // forget the last byte's wake-up...
+    if (u_.read(b)) return true;  // ...but not one that came meanwhile
+    asm volatile("dsb\n\twfi" ::: "memory");
+    return u_.read(b);
+  }
+
+ private:
+  static inline volatile std::uint32_t* const kNvicIser1 = reinterpret_cast<volatile std::uint32_t*>(0xE000E104u);
+  static inline volatile std::uint32_t* const kNvicIcpr1 = reinterpret_cast<volatile std::uint32_t*>(0xE000E284u);
+  static constexpr std::uint32_t kUsart1Bit = 1u << (37 - 32);  // USART1 is IRQ 37
+  st::Usart<>& u_;
+};
+
+// "wmm semihost IN OUT": splits the command line in place; true if it asks for semihosting.
+bool semihost_paths(char* line, const char*& in, const char*& out) {
+  const char* words[4] = {};
+  int n = 0;
+  for (char* p = line; *p != '\0' && n < 4;) {
+    while (*p == ' ') *p++ = '\0';
+    if (*p == '\0') break;
+    words[n++] = p;
+    while (*p != '\0' && *p != ' ') ++p;
+  }
+  if (n != 4 || std::strcmp(words[1], "semihost") != 0) return false;
+  in = words[2];
+  out = words[3];
+  return true;
+}
+
+}  // namespace
+
+int main() {
+  st::TimerCycleCounter<> cycles(st::block<st::TimRegs>(st::addr::kTim2));
+  cycles.start();
+  static char cmdline[256];
+  const char* in = nullptr;
+  const char* out = nullptr;
+  if (rt::semihost_cmdline(cmdline, sizeof cmdline) > 0 && semihost_paths(cmdline, in, out)) {
+    static hal::SemihostSerial serial(in, out);
+    if (!serial.ok()) {
+      rt::semihost_puts("wmm_qemu: cannot open the semihosting link files\n");
+      return 3;
+    }
+    serve(serial, cycles);
+  }
+  static st::Usart<> uart(st::block<st::UsartRegs>(st::addr::kUsart1));
+  uart.start(84'000'000u, 115'200u);  // QEMU ignores the rate; the board would not
+  static SleepingUsart link_uart(uart);
+  link_uart.start();
+  serve(link_uart, cycles);
+}
