@@ -4,16 +4,27 @@
 set(WMM_CORE_REPLAY_INPUTS "${WMM_HOST_BUILD_DIR}/tests/core/core_replay_inputs.bin" CACHE FILEPATH
     "Replay file (docs/core.md) for the core identity tests; default: the synthetic one the host build writes")
 
-foreach(law paper pe)
-  set(image target_core_replay_${law})
-  add_executable(${image} ${CMAKE_CURRENT_LIST_DIR}/core_replay.cpp)
-  target_compile_definitions(${image} PRIVATE
-    WMM_REPLAY_INPUTS="${WMM_CORE_REPLAY_INPUTS}" WMM_REPLAY_LAW="${law}")
-  target_link_libraries(${image} PRIVATE wmm_core wmm_semihost)
-  wmm_strict(${image})
-  wmm_arm_image(${image})
-  wmm_add_identity_test(NAME target.core_replay_${law} IMAGE ${image}
-    HOST_EXE tests/core/core_replay HOST_ARGS ${WMM_CORE_REPLAY_INPUTS} ${law})
+# Two input sequences: the synthetic one (sweeps the envelope) and the paper scenario's own
+# 6,000 ticks recorded by the host simulator (host_sim/CMakeLists.txt, --record-inputs).
+set(_paper_recording "${WMM_HOST_BUILD_DIR}/host_sim/paper-straight.replay.bin")
+foreach(case "synthetic;${WMM_CORE_REPLAY_INPUTS}" "paper_straight;${_paper_recording}")
+  list(GET case 0 source)
+  list(GET case 1 file)
+  foreach(law paper pe)
+    if(source STREQUAL "synthetic")
+      set(name core_replay_${law})
+    else()
+      set(name core_replay_${source}_${law})
+    endif()
+    set(image target_${name})
+    add_executable(${image} ${CMAKE_CURRENT_LIST_DIR}/core_replay.cpp)
+    target_compile_definitions(${image} PRIVATE WMM_REPLAY_INPUTS="${file}" WMM_REPLAY_LAW="${law}")
+    target_link_libraries(${image} PRIVATE wmm_core wmm_semihost)
+    wmm_strict(${image})
+    wmm_arm_image(${image})
+    wmm_add_identity_test(NAME target.${name} IMAGE ${image}
+      HOST_EXE tests/core/core_replay HOST_ARGS ${file} ${law})
+  endforeach()
 endforeach()
 
 # Instructions per step() (printed; label bench, passes when it runs to the end).
