@@ -9,12 +9,11 @@ namespace wmm::wire {
 constexpr std::uint16_t kCrcInit = 0xFFFFu;
 
 constexpr std::uint16_t crc16_update(std::uint16_t crc, std::uint8_t byte) {
-  crc = static_cast<std::uint16_t>(crc ^ (std::uint16_t{byte} << 8));
+  std::uint32_t c = crc ^ (std::uint32_t{byte} << 8u);  // unsigned throughout: no int promotion
   for (int i = 0; i < 8; ++i) {
-    crc = (crc & 0x8000u) != 0u ? static_cast<std::uint16_t>((crc << 1) ^ 0x1021u)
-                                : static_cast<std::uint16_t>(crc << 1);
+    c = (c & 0x8000u) != 0u ? ((c << 1u) ^ 0x1021u) : (c << 1u);
   }
-  return crc;
+  return static_cast<std::uint16_t>(c & 0xFFFFu);
 }
 
 constexpr std::uint16_t crc16(const std::uint8_t* data, std::size_t len, std::uint16_t crc = kCrcInit) {
