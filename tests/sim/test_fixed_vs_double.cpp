@@ -80,6 +80,40 @@ TEST(FixedVsDouble, EveryScenarioAndWheelLawAgree) {
 // the rounding can matter, so a rise of ~1e-14 is the most rounding can explain.
 constexpr double kFixedV1RiseBound = 1e-14;
 
+// Issue 3's closed-loop figures, asserted on the fixed-point core itself (not only through
+// its agreement with the double reference).
+TEST(FixedClosedLoop, PaperLawSettlesAtTheSection4aLag) {
+  const Scenario sc = test::repo_scenario("paper-straight");
+  FixedBackend fixed(sc);
+  const auto rows = trace_of(sc, fixed);
+  const TraceRow& end = rows.back();
+  const double predicted = sc.speed * (end.r_hat / sc.plant.wheel_radius - 1) / sc.k[0];
+  std::printf("fixed, paper law: e1(60 s) = %.4f mm, v_R(r̂/r−1)/k1 = %.4f mm\n", end.e[0] * 1e3, predicted * 1e3);
+  EXPECT_GT(end.e[0], 0.4e-3);
+  EXPECT_LT(end.e[0], 0.6e-3);
+  EXPECT_NEAR(end.e[0], predicted, 0.05 * predicted);
+  EXPECT_NEAR(rows[rows.size() - 1001].e[0], end.e[0], 1e-6);  // steady over the last 10 s
+}
+
+TEST(FixedClosedLoop, PeLawMeetsTheIssueFigures) {
+  const Scenario sc = test::repo_scenario("paper-straight-pe");
+  ASSERT_EQ(sc.wheel_law, WheelLaw::pe);
+  FixedBackend fixed(sc);
+  const auto rows = trace_of(sc, fixed);
+  double max_e12 = 0, max_e3 = 0;
+  for (const TraceRow& r : rows) {
+    if (r.t < 10.0 - 1e-9) continue;
+    max_e12 = std::max({max_e12, std::abs(r.e[0]), std::abs(r.e[1])});
+    max_e3 = std::max(max_e3, std::abs(r.e[2]));
+  }
+  const double r_err = (rows.back().r_hat - sc.plant.wheel_radius) / sc.plant.wheel_radius;
+  std::printf("fixed, pe: from 10 s max |e1|,|e2| = %.2e m, max |e3| = %.2e rad; r̂(60 s) %+.4f %%\n", max_e12,
+              max_e3, 100 * r_err);
+  EXPECT_LT(max_e12, 1e-4);
+  EXPECT_LT(max_e3, 1e-3);
+  EXPECT_LT(std::abs(r_err), 0.01);
+}
+
 TEST(FixedVsDouble, LyapunovV1NeverRisesWithExactEstimates) {
   Scenario sc = test::repo_scenario("paper-straight");
   sc.estimates.links = sc.plant.links;
