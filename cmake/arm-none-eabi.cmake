@@ -24,8 +24,8 @@ else()
   message(FATAL_ERROR "WMM_ARM_CPU must be m3 or m4, not '${WMM_ARM_CPU}'")
 endif()
 
-set(CMAKE_C_FLAGS_INIT "${WMM_CPU_FLAGS} -ffunction-sections -fdata-sections")
-set(CMAKE_CXX_FLAGS_INIT "${WMM_CPU_FLAGS} -ffunction-sections -fdata-sections -fno-exceptions -fno-rtti -fno-threadsafe-statics -fno-use-cxa-atexit")
+set(CMAKE_C_FLAGS_INIT "${WMM_CPU_FLAGS} -ffunction-sections -fdata-sections -g")
+set(CMAKE_CXX_FLAGS_INIT "${WMM_CPU_FLAGS} -ffunction-sections -fdata-sections -g -fno-exceptions -fno-rtti -fno-threadsafe-statics -fno-use-cxa-atexit")
 set(CMAKE_ASM_FLAGS_INIT "${WMM_CPU_FLAGS}")
 set(CMAKE_EXE_LINKER_FLAGS_INIT "${WMM_CPU_FLAGS} -Wl,--gc-sections --specs=nano.specs")
 
