@@ -30,6 +30,20 @@ add_test(NAME pil.detects_difference
 set_tests_properties(pil.detects_difference PROPERTIES
   TIMEOUT 60 LABELS "qemu;pil" PASS_REGULAR_EXPRESSION "SIL and PIL DIFFER")
 
+# The firmware detects each link fault the host injects into its sensor frames and reports it
+# (an Error frame the host turns into a failed run naming it): never a silent skip.
+foreach(case "drop;sequence gap" "duplicate;duplicate frame" "corrupt;corrupted frames")
+  list(GET case 0 kind)
+  list(GET case 1 expect)
+  foreach(transport semihost usart)
+    add_test(NAME pil.firmware_detects_${kind}.${transport}
+      COMMAND ${_pil_compare} ${_scenarios}/paper-straight.json --duration 2 --transport ${transport}
+              --inject ${kind}@100 --firmware $<TARGET_FILE:wmm_qemu>)
+    set_tests_properties(pil.firmware_detects_${kind}.${transport} PROPERTIES
+      TIMEOUT 60 LABELS "qemu;pil" PASS_REGULAR_EXPRESSION "the firmware reported ${expect}")
+  endforeach()
+endforeach()
+
 # An image that never speaks the protocol (the smoke test exits at once): a clear error.
 add_test(NAME pil.firmware_exits_early
   COMMAND ${_pil_compare} ${_scenarios}/paper-straight.json --duration 1 --firmware $<TARGET_FILE:target_smoke>)

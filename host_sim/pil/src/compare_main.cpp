@@ -60,9 +60,14 @@ int main(int argc, char** argv) {
   app.add_option("--out", out_dir, "write sil.raw.csv and pil.raw.csv into this folder");
   bool perturb = false;
   app.add_flag("--perturb-pil", perturb, "give the firmware L1_hat(0) one LSB off (the comparison must then fail)");
+  std::string inject;
+  app.add_option("--inject", inject,
+                 "corrupt the host's sensor frame at one tick: drop@TICK, duplicate@TICK or corrupt@TICK "
+                 "(the firmware must detect and report it)");
   CLI11_PARSE(app, argc, argv);
   opt.transport = transport == "usart" ? wmm::pil::Transport::usart : wmm::pil::Transport::semihost;
   try {
+    if (!inject.empty()) opt.inject = wmm::pil::parse_injected_fault(inject);
     wmm::sim::Scenario sc = wmm::sim::load_scenario(scenario);
     if (law == "paper") sc.wheel_law = wmm::sim::WheelLaw::paper;
     if (law == "pe") sc.wheel_law = wmm::sim::WheelLaw::pe;

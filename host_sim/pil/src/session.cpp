@@ -241,42 +241,90 @@ void Session::fail(const std::string& what) {
   throw Error(msg);
 }
 
-template <class M>
-void Session::send(const M& msg) {
-  std::array<std::uint8_t, wire::kMaxEncoded> buf{};
-  const std::size_t n = wire::encode_frame(msg, tx_seq_, buf.data(), buf.size());
-  tx_seq_ = static_cast<std::uint16_t>(tx_seq_ + 1u);
+void Session::write_all(const std::uint8_t* p, std::size_t n) {
   std::size_t done = 0;
   while (done < n) {
-    const ssize_t w = ::write(out_fd_, buf.data() + done, n - done);
+    const ssize_t w = ::write(out_fd_, p + done, n - done);
     if (w < 0 && errno == EINTR) continue;
     if (w <= 0) fail(errno_text("send to the firmware"));
     done += static_cast<std::size_t>(w);
   }
 }
 
+template <class M>
+void Session::send(const M& msg) {
+  std::array<std::uint8_t, wire::kMaxEncoded> buf{};
+  const std::size_t n = wire::encode_frame(msg, tx_seq_, buf.data(), buf.size());
+  tx_seq_ = static_cast<std::uint16_t>(tx_seq_ + 1u);
+  write_all(buf.data(), n);
+}
+
+void Session::send_sensor_frame(const wire::SensorFrame& in) {
+  using Kind = InjectedFault::Kind;
+  const Kind kind = options_.inject.tick == in.tick ? options_.inject.kind : Kind::none;
+  if (kind == Kind::none) return send(in);
+  if (kind == Kind::drop) tx_seq_ = static_cast<std::uint16_t>(tx_seq_ + 1u);  // as if a frame was lost
+  std::array<std::uint8_t, wire::kMaxEncoded> buf{};
+  const std::size_t n = wire::encode_frame(in, tx_seq_, buf.data(), buf.size());
+  tx_seq_ = static_cast<std::uint16_t>(tx_seq_ + 1u);
+  if (kind == Kind::corrupt) {
+    std::uint8_t& b = buf[n / 2];  // a payload byte; never the frame delimiter
+    b = static_cast<std::uint8_t>((b ^ 0x10u) != 0u ? b ^ 0x10u : b ^ 0x20u);
+  }
+  write_all(buf.data(), n);
+  if (kind == Kind::duplicate) write_all(buf.data(), n);
+}
+
+InjectedFault parse_injected_fault(const std::string& text) {
+  const auto at = text.find('@');
+  const std::string kind = text.substr(0, at), tick = at == std::string::npos ? "" : text.substr(at + 1);
+  InjectedFault f;
+  if (kind == "drop") f.kind = InjectedFault::Kind::drop;
+  else if (kind == "duplicate") f.kind = InjectedFault::Kind::duplicate;
+  else if (kind == "corrupt") f.kind = InjectedFault::Kind::corrupt;
+  else throw Error("fault '" + text + "': kind must be drop, duplicate or corrupt (KIND@TICK)");
+  if (tick.empty() || tick.find_first_not_of("0123456789") != std::string::npos || tick.size() > 9) {
+    throw Error("fault '" + text + "': expected a tick number after '@' (KIND@TICK)");
+  }
+  f.tick = static_cast<std::uint32_t>(std::stoul(tick));
+  return f;
+}
+
+bool FirmwareFrames::push(std::uint8_t b, const std::string& waiting_for) {
+  const std::uint32_t before = decoder_.errors().total();
+  const bool done = decoder_.push(b);
+  if (decoder_.errors().total() != before) {
+    const wire::DecodeErrors& e = decoder_.errors();
+    throw Error("corrupted frame from the firmware (crc " + std::to_string(e.crc) + ", cobs " + std::to_string(e.cobs) +
+                ", truncated " + std::to_string(e.truncated) + ", length " + std::to_string(e.length) + ", version " +
+                std::to_string(e.version) + ", type " + std::to_string(e.unknown_type) + ", overflow " +
+                std::to_string(e.overflow) + ") while waiting for " + waiting_for);
+  }
+  if (!done) return false;
+  const std::uint16_t seq = decoder_.frame().seq, expected = seq_.expected();
+  switch (seq_.accept(seq)) {
+    case wire::SeqVerdict::in_order: return true;
+    case wire::SeqVerdict::duplicate:
+      throw Error("duplicate frame from the firmware (seq " + std::to_string(seq) + ") while waiting for " + waiting_for);
+    case wire::SeqVerdict::gap:
+      throw Error("lost frames from the firmware: expected seq " + std::to_string(expected) + ", got " +
+                  std::to_string(seq) + " while waiting for " + waiting_for);
+  }
+  return true;
+}
+
 wire::FrameView Session::receive(std::chrono::milliseconds timeout, const char* waiting_for) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
     while (pending_pos_ < pending_.size()) {
-      const std::uint32_t before = decoder_.errors().total();
-      const bool done = decoder_.push(pending_[pending_pos_++]);
-      if (decoder_.errors().total() != before) {
-        const wire::DecodeErrors& e = decoder_.errors();
-        fail("corrupted frame from the firmware (crc " + std::to_string(e.crc) + ", cobs " + std::to_string(e.cobs) +
-             ", truncated " + std::to_string(e.truncated) + ", length " + std::to_string(e.length) + ", version " +
-             std::to_string(e.version) + ", type " + std::to_string(e.unknown_type) + ", overflow " +
-             std::to_string(e.overflow) + ") while waiting for " + waiting_for);
+      bool done = false;
+      try {
+        done = incoming_.push(pending_[pending_pos_++], waiting_for);
+      } catch (const Error& e) {
+        fail(e.what());
       }
       if (!done) continue;
-      const wire::FrameView f = decoder_.frame();
-      const std::uint16_t expected = rx_seq_.expected();
-      switch (rx_seq_.accept(f.seq)) {
-        case wire::SeqVerdict::in_order: break;
-        case wire::SeqVerdict::duplicate: fail("duplicate frame from the firmware (seq " + std::to_string(f.seq) + ")");
-        case wire::SeqVerdict::gap:
-          fail("lost frames from the firmware: expected seq " + std::to_string(expected) + ", got " + std::to_string(f.seq));
-      }
+      const wire::FrameView f = incoming_.frame();
       if (f.type == wire::MsgType::status) {
         if (wire::decode_payload(f, stats_.firmware)) stats_.have_firmware_status = true;
         continue;
@@ -315,7 +363,7 @@ wire::FrameView Session::receive(std::chrono::milliseconds timeout, const char* 
 
 wire::ActuatorFrame Session::step(const wire::SensorFrame& in) {
   const auto t0 = std::chrono::steady_clock::now();
-  send(in);
+  send_sensor_frame(in);
   const std::string what = "the actuator frame of tick " + std::to_string(in.tick);
   const wire::FrameView f = receive(options_.tick_timeout, what.c_str());
   wire::ActuatorFrame out;

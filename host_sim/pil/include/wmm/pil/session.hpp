@@ -19,6 +19,15 @@ namespace wmm::pil {
 // reads/writes on two FIFOs (a frame per call, much faster; the same HostLink in the firmware).
 enum class Transport { usart, semihost };
 
+// A link fault the host injects into its own sensor frames at one tick, to show that the
+// firmware detects and reports it (tests; `wmm-pil-compare --inject KIND@TICK`).
+struct InjectedFault {
+  enum class Kind { none, drop, duplicate, corrupt } kind = Kind::none;
+  std::uint32_t tick = 0;
+};
+// Parses "drop@120", "duplicate@5", "corrupt@0"; throws Error naming what is wrong.
+InjectedFault parse_injected_fault(const std::string& text);
+
 struct Options {
   std::string firmware;                  // ELF image (wmm_qemu.elf)
   std::string qemu = "qemu-system-arm";  // the emulator to run
@@ -26,12 +35,26 @@ struct Options {
   std::chrono::milliseconds start_timeout{10'000};  // QEMU connects and the firmware says Hello
   std::chrono::milliseconds tick_timeout{2'000};    // one actuator frame
   std::string log_path;                  // QEMU's stdout/stderr; empty: a file in the temp folder
+  InjectedFault inject{};
 };
 
 // Every failure of the link or the firmware, with what happened and where.
 class Error : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+
+// The firmware's byte stream as the host checks it: COBS/CRC framing, then the sequence number.
+// A corrupted frame, a duplicate or a gap is never skipped: push() throws Error describing it.
+class FirmwareFrames {
+ public:
+  // Feeds one byte; true when it completed an in-order frame, which frame() then describes.
+  bool push(std::uint8_t b, const std::string& waiting_for);
+  [[nodiscard]] const wire::FrameView& frame() const { return decoder_.frame(); }
+
+ private:
+  wire::FrameDecoder decoder_;
+  wire::SequenceCheck seq_;
 };
 
 struct Stats {
@@ -59,6 +82,8 @@ class Session {
  private:
   template <class M>
   void send(const M& msg);
+  void send_sensor_frame(const wire::SensorFrame& in);  // applies options_.inject
+  void write_all(const std::uint8_t* p, std::size_t n);
   // Next frame from the firmware (status frames are consumed here); throws on timeout.
   wire::FrameView receive(std::chrono::milliseconds timeout, const char* waiting_for);
   [[noreturn]] void fail(const std::string& what);
@@ -73,10 +98,9 @@ class Session {
   int out_fd_ = -1;                // and ours leave here (== fd_ for the socket)
   std::string fifo_in_, fifo_out_;
   int pid_ = -1;
-  wire::FrameDecoder decoder_;
+  FirmwareFrames incoming_;
   std::vector<std::uint8_t> pending_;  // bytes read but not yet decoded
   std::size_t pending_pos_ = 0;
-  wire::SequenceCheck rx_seq_;
   std::uint16_t tx_seq_ = 0;
   Stats stats_{};
 };
