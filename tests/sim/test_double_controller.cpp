@@ -7,6 +7,7 @@
 #include <numbers>
 #include <vector>
 
+#include "closed_loop_checks.hpp"
 #include "sim_test_util.hpp"
 #include "wmm/sim/double_controller.hpp"
 #include "wmm/sim/plant.hpp"
@@ -25,13 +26,7 @@ Scenario exact_estimates(Scenario sc) {
   return sc;
 }
 
-std::vector<TraceRow> trace_of(const Scenario& sc, ControllerBackend& backend) {
-  std::vector<TraceRow> rows;
-  RunOptions opt;
-  opt.on_row = [&rows](const TraceRow& r) { rows.push_back(r); };
-  (void)run(sc, backend, opt);
-  return rows;
-}
+using test::trace_of;
 
 // With the model exact, the commanded velocities make the seam error decay as −K·E_E
 // (spec section 4 step 1); checked by moving plant and reference a microsecond.
@@ -74,38 +69,14 @@ TEST(DoubleController, WheelCommandsRealiseThePlatformCommand) {
 TEST(DoubleController, PaperLawLagsOnStraightSeam) {
   const Scenario sc = test::repo_scenario("paper-straight");
   DoubleController ctl(sc);
-  const auto rows = trace_of(sc, ctl);
-  const TraceRow& end = rows.back();
-  // Section 4a: e1 ≈ v_R·(r̂/r − 1)/k1, about 0.5 mm; e2, e3 go to zero.
-  const double predicted = sc.speed * (end.r_hat / sc.plant.wheel_radius - 1) / sc.k[0];
-  std::printf("paper-straight, paper law: e1(60 s) = %.4f mm, v_R(r̂/r−1)/k1 = %.4f mm, r̂ = %.4f mm\n",
-              end.e[0] * 1e3, predicted * 1e3, end.r_hat * 1e3);
-  EXPECT_GT(end.e[0], 0.4e-3);
-  EXPECT_LT(end.e[0], 0.6e-3);
-  EXPECT_NEAR(end.e[0], predicted, 0.05 * predicted);
-  // Steady: e1 changes by less than 1 µm over the last 10 s.
-  EXPECT_NEAR(rows[rows.size() - 1001].e[0], end.e[0], 1e-6);
-  EXPECT_LT(std::abs(end.e[1]), 1e-5);
-  EXPECT_LT(std::abs(end.e[2]), 1e-5);
+  test::expect_section4a_lag(sc, trace_of(sc, ctl), "double");
 }
 
 TEST(DoubleController, PeLawConvergesOnStraightSeam) {
   const Scenario sc = test::repo_scenario("paper-straight-pe");
   ASSERT_EQ(sc.wheel_law, WheelLaw::pe);
   DoubleController ctl(sc);
-  const auto rows = trace_of(sc, ctl);
-  double max_e12 = 0, max_e3 = 0;
-  for (const TraceRow& r : rows) {
-    if (r.t < 10.0 - 1e-9) continue;
-    max_e12 = std::max({max_e12, std::abs(r.e[0]), std::abs(r.e[1])});
-    max_e3 = std::max(max_e3, std::abs(r.e[2]));
-  }
-  const double r_err = (rows.back().r_hat - sc.plant.wheel_radius) / sc.plant.wheel_radius;
-  std::printf("paper-straight-pe: from 10 s max |e1|,|e2| = %.2e m, max |e3| = %.2e rad; r̂(60 s) error %+.4f %%\n",
-              max_e12, max_e3, 100 * r_err);
-  EXPECT_LT(max_e12, 1e-4);
-  EXPECT_LT(max_e3, 1e-3);
-  EXPECT_LT(std::abs(r_err), 0.01);
+  test::expect_pe_figures(sc, trace_of(sc, ctl), "double");
   EXPECT_EQ(ctl.pe_clips(), 0u);
 }
 
