@@ -10,6 +10,7 @@
 #include "wmm/hal/link/seam_link.hpp"
 #include "wmm/hal/stm32/clock.hpp"
 #include "wmm/hal/stm32/encoders.hpp"
+#include "wmm/hal/stm32/pins.hpp"
 #include "wmm/hal/stm32/servos.hpp"
 #include "wmm/hal/stm32/timing.hpp"
 #include "wmm/hal/stm32/usart.hpp"
@@ -24,7 +25,6 @@ namespace st = hal::stm32;
 
 constexpr std::uint32_t kInnerHz = 1000;  // wheel-speed loop and scheduler resolution
 constexpr std::uint32_t kWatchdogMs = 50;
-constexpr std::uint32_t kTorchPin = 5;    // PB5 drives the torch relay; low = off
 
 // The paper's scenario (control-law.md section 6) until the host sends another config.
 core::Config default_config() {
@@ -62,6 +62,12 @@ extern "C" void SysTick_Handler() {
 int main() {
   g_clock = st::clock_setup(st::block<st::RccRegs>(st::addr::kRcc), st::block<st::FlashRegs>(st::addr::kFlash));
   st::enable_peripheral_clocks(st::block<st::RccRegs>(st::addr::kRcc));
+  // Every pin of the board (st::kBoardPins): port clocks, AF/analog/output modes.
+  st::configure_pins(st::block<st::RccRegs>(st::addr::kRcc),
+                     {&st::block<st::GpioRegs>(st::addr::kGpioA), &st::block<st::GpioRegs>(st::addr::kGpioB),
+                      &st::block<st::GpioRegs>(st::addr::kGpioC), &st::block<st::GpioRegs>(st::addr::kGpioD),
+                      &st::block<st::GpioRegs>(st::addr::kGpioE)},
+                     st::kBoardPins);
 
   static st::Usart<> host_uart(st::block<st::UsartRegs>(st::addr::kUsart1));
   static st::Usart<> seam_uart(st::block<st::UsartRegs>(st::addr::kUsart2));
@@ -78,7 +84,7 @@ int main() {
       st::PwmServos<>(st::block<st::TimRegs>(st::addr::kTim5), st::block<st::AdcRegs>(st::addr::kAdc1),
                       g_clock.apb1_timer_hz, cal),
       fw::ClosedLoopWheels<st::QuadratureEncoders<>, st::HBridgePwm<>>(encoders, pwm, fw::WheelPiConfig{}),
-      st::GpioOutput<>(st::block<st::GpioRegs>(st::addr::kGpioB), kTorchPin)};
+      st::GpioOutput<>(st::block<st::GpioRegs>(st::addr::kGpioB), st::pin_of(st::PinRole::torch).pin)};
   board.torch.start();
   board.joints.start();
 

@@ -7,6 +7,7 @@
 #include "recording_bus.hpp"
 #include "wmm/hal/stm32/clock.hpp"
 #include "wmm/hal/stm32/encoders.hpp"
+#include "wmm/hal/stm32/pins.hpp"
 #include "wmm/hal/stm32/servos.hpp"
 #include "wmm/hal/stm32/timing.hpp"
 #include "wmm/hal/stm32/usart.hpp"
@@ -234,4 +235,128 @@ TEST_F(Stm32, ServoFeedbackFromInjectedAdcAndStaleDetection) {
   EXPECT_TRUE(servos.read().valid);   // one tick without a conversion: still current
   EXPECT_TRUE(servos.read().valid);
   EXPECT_FALSE(servos.read().valid);  // the third: stale
+}
+
+// --- pin map ------------------------------------------------------------------------------
+
+namespace {
+
+std::uint32_t field2(std::uint32_t reg, unsigned pin) { return (reg >> (2u * pin)) & 3u; }
+std::uint32_t af_of(const st::GpioRegs& g, unsigned pin) {
+  return ((pin < 8u ? g.AFRL : g.AFRH) >> (4u * (pin & 7u))) & 0xFu;
+}
+
+}  // namespace
+
+TEST_F(Stm32, PinMapMatchesTheDatasheetAlternateFunctions) {
+  using st::PinRole, st::Port, st::PinMode;
+  struct Want {
+    PinRole role;
+    Port port;
+    unsigned pin;
+    PinMode mode;
+    unsigned af;
+  };
+  // DS8626 table 9: USART1 PA9/PA10 AF7, USART2 PD5/PD6 AF7, TIM3 PA6/PA7 AF2, TIM4 PB6/PB7
+  // AF2, TIM1 CH1..4 PE9/PE11/PE13/PE14 AF1, TIM5 CH1..3 PA0..PA2 AF2, ADC123_IN10..12 PC0..PC2.
+  const Want want[] = {
+      {PinRole::host_tx, Port::A, 9, PinMode::alternate, 7},       {PinRole::host_rx, Port::A, 10, PinMode::alternate, 7},
+      {PinRole::seam_tx, Port::D, 5, PinMode::alternate, 7},       {PinRole::seam_rx, Port::D, 6, PinMode::alternate, 7},
+      {PinRole::enc_right_a, Port::A, 6, PinMode::alternate, 2},   {PinRole::enc_right_b, Port::A, 7, PinMode::alternate, 2},
+      {PinRole::enc_left_a, Port::B, 6, PinMode::alternate, 2},    {PinRole::enc_left_b, Port::B, 7, PinMode::alternate, 2},
+      {PinRole::pwm_right_in1, Port::E, 9, PinMode::alternate, 1}, {PinRole::pwm_right_in2, Port::E, 11, PinMode::alternate, 1},
+      {PinRole::pwm_left_in1, Port::E, 13, PinMode::alternate, 1}, {PinRole::pwm_left_in2, Port::E, 14, PinMode::alternate, 1},
+      {PinRole::servo1, Port::A, 0, PinMode::alternate, 2},        {PinRole::servo2, Port::A, 1, PinMode::alternate, 2},
+      {PinRole::servo3, Port::A, 2, PinMode::alternate, 2},        {PinRole::servo1_fb, Port::C, 0, PinMode::analog, 0},
+      {PinRole::servo2_fb, Port::C, 1, PinMode::analog, 0},        {PinRole::servo3_fb, Port::C, 2, PinMode::analog, 0},
+      {PinRole::torch, Port::B, 5, PinMode::output, 0},
+  };
+  ASSERT_EQ(std::size(want), st::kBoardPins.size());
+  for (const Want& w : want) {
+    const st::PinConfig& p = st::pin_of(w.role);
+    EXPECT_EQ(p.role, w.role);
+    EXPECT_EQ(p.port, w.port) << static_cast<int>(w.role);
+    EXPECT_EQ(p.pin, w.pin) << static_cast<int>(w.role);
+    EXPECT_EQ(p.mode, w.mode) << static_cast<int>(w.role);
+    EXPECT_EQ(p.af, w.af) << static_cast<int>(w.role);
+  }
+}
+
+TEST_F(Stm32, ConfigurePinsWritesModeAndAfOfItsPinsOnlyAndEnablesPortClocks) {
+  st::RccRegs rcc{};
+  rcc.AHB1ENR = 1u << 22;  // DMA2EN: another enable bit that must stay
+  std::array<st::GpioRegs, 5> g{};
+  // Unrelated pins already configured: every register filled with a pattern.
+  for (auto& port : g) {
+    port.MODER = 0xA5A5'A5A5u;
+    port.OTYPER = 0xFFFFu;
+    port.OSPEEDR = 0x5A5A'5A5Au;
+    port.PUPDR = 0x9999'9999u;
+    port.AFRL = 0xCCCC'CCCCu;
+    port.AFRH = 0x3333'3333u;
+  }
+  const std::array<st::GpioRegs, 5> before = g;
+  st::configure_pins<RecordingBus>(rcc, {&g[0], &g[1], &g[2], &g[3], &g[4]}, st::kBoardPins);
+  EXPECT_EQ(rcc.AHB1ENR, (1u << 22) | 0x1Fu);  // GPIOA..GPIOE clocks
+
+  for (std::size_t port = 0; port < 5; ++port) {
+    for (unsigned pin = 0; pin < 16; ++pin) {
+      const st::PinConfig* cfg = nullptr;
+      for (const auto& p : st::kBoardPins) {
+        if (static_cast<std::size_t>(p.port) == port && p.pin == pin) cfg = &p;
+      }
+      const auto& now = g[port];
+      const auto& old = before[port];
+      if (cfg == nullptr) {  // untouched
+        EXPECT_EQ(field2(now.MODER, pin), field2(old.MODER, pin)) << port << ":" << pin;
+        EXPECT_EQ(field2(now.OSPEEDR, pin), field2(old.OSPEEDR, pin)) << port << ":" << pin;
+        EXPECT_EQ(field2(now.PUPDR, pin), field2(old.PUPDR, pin)) << port << ":" << pin;
+        EXPECT_EQ((now.OTYPER >> pin) & 1u, (old.OTYPER >> pin) & 1u) << port << ":" << pin;
+        EXPECT_EQ(af_of(now, pin), af_of(old, pin)) << port << ":" << pin;
+        continue;
+      }
+      EXPECT_EQ(field2(now.MODER, pin), static_cast<std::uint32_t>(cfg->mode)) << port << ":" << pin;
+      EXPECT_EQ(field2(now.OSPEEDR, pin), static_cast<std::uint32_t>(cfg->speed)) << port << ":" << pin;
+      EXPECT_EQ(field2(now.PUPDR, pin), static_cast<std::uint32_t>(cfg->pull)) << port << ":" << pin;
+      EXPECT_EQ((now.OTYPER >> pin) & 1u, 0u) << port << ":" << pin;  // push-pull
+      if (cfg->mode == st::PinMode::alternate) {
+        EXPECT_EQ(af_of(now, pin), cfg->af) << port << ":" << pin;
+      } else {
+        EXPECT_EQ(af_of(now, pin), af_of(old, pin)) << port << ":" << pin;
+      }
+    }
+  }
+  // Spot checks in raw register terms: USART1 TX/RX = PA9/PA10 AF7, mode AF (0b10).
+  EXPECT_EQ((g[0].MODER >> 18) & 0xFu, 0xAu);
+  EXPECT_EQ((g[0].AFRH >> 4) & 0xFFu, 0x77u);
+  EXPECT_EQ(g[2].MODER & 0x3Fu, 0x3Fu);  // PC0..PC2 analog
+}
+
+TEST_F(Stm32, ConfigurePinsSetsAfBeforeModeAndOutputsLowBeforeMode) {
+  st::RccRegs rcc{};
+  std::array<st::GpioRegs, 5> g{};
+  st::configure_pins<RecordingBus>(rcc, {&g[0], &g[1], &g[2], &g[3], &g[4]}, st::kBoardPins);
+  // The first write of all is the clock enable.
+  ASSERT_FALSE(RecordingBus::log.empty());
+  EXPECT_EQ(RecordingBus::log.front().reg, &rcc.AHB1ENR);
+  // Port B: the torch's BSRR reset (bit 5 + 16) precedes the MODER write making PB5 an output.
+  const Seq b = writes_to(g[1]);
+  std::size_t bsrr = b.size(), moder_out = b.size();
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    if (b[i].first == 0x18 && b[i].second == (1u << 21)) bsrr = i;
+    if (b[i].first == 0x00 && ((b[i].second >> 10) & 3u) == 1u && moder_out == b.size()) moder_out = i;
+  }
+  ASSERT_LT(bsrr, b.size());
+  ASSERT_LT(moder_out, b.size());
+  EXPECT_LT(bsrr, moder_out);
+  // Port A, PA9: AFRH nibble 1 = 7 is written before MODER bits 18..19 become 0b10.
+  const Seq a = writes_to(g[0]);
+  std::size_t afr = a.size(), moder_af = a.size();
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].first == 0x24 && ((a[i].second >> 4) & 0xFu) == 7u && afr == a.size()) afr = i;
+    if (a[i].first == 0x00 && ((a[i].second >> 18) & 3u) == 2u && moder_af == a.size()) moder_af = i;
+  }
+  ASSERT_LT(afr, a.size());
+  ASSERT_LT(moder_af, a.size());
+  EXPECT_LT(afr, moder_af);
 }

@@ -53,7 +53,8 @@ constexpr std::uintptr_t kTim1 = 0x4001'0000u, kTim2 = 0x4000'0000u, kTim3 = 0x4
 constexpr std::uintptr_t kUsart1 = 0x4001'1000u, kUsart2 = 0x4000'4400u;
 constexpr std::uintptr_t kIwdg = 0x4000'3000u, kAdc1 = 0x4001'2000u, kRcc = 0x4002'3800u,
                          kFlash = 0x4002'3C00u;
-constexpr std::uintptr_t kGpioA = 0x4002'0000u, kGpioB = 0x4002'0400u, kGpioC = 0x4002'0800u;
+constexpr std::uintptr_t kGpioA = 0x4002'0000u, kGpioB = 0x4002'0400u, kGpioC = 0x4002'0800u,
+                         kGpioD = 0x4002'0C00u, kGpioE = 0x4002'1000u;
 constexpr std::uintptr_t kSysTick = 0xE000'E010u, kDwt = 0xE000'1000u, kDemcr = 0xE000'EDFCu;
 }  // namespace addr
 
