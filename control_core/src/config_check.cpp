@@ -82,6 +82,7 @@ const char* config_field_name(ConfigError e) {
     case ConfigError::kSinTheta2Min: return "robustness.sin_theta2_min";
     case ConfigError::kJointRateMax: return "robustness.joint_rate_max";
     case ConfigError::kWheelRateMax: return "robustness.wheel_rate_max";
+    case ConfigError::kSwitches: return "robustness switches";
   }
   return "unknown";
 }

@@ -4,6 +4,7 @@
 #include "wmm/core/controller.hpp"
 #include "wmm/fw/build_id.hpp"
 #include "wmm/fw/control_app.hpp"
+#include "wmm/fw/operator.hpp"
 #include "wmm/fw/tick_monitor.hpp"
 #include "wmm/fw/wheel_drive.hpp"
 #include "wmm/hal/link/host_link.hpp"
@@ -116,24 +117,31 @@ int main() {
   link.send(wire::Hello{fw::build_id(), 1, static_cast<std::uint8_t>(app.supervisor().state())});
 
   std::uint32_t elapsed = 0, ticks = 0;
-  bool start_request = false;
+  fw::OperatorRequests operator_requests;  // start/stop/clear from USART1 (wire::OperatorCommand)
   for (;;) {
-    if (link.poll() == hal::LinkEvent::config && app.supervisor().state() != fw::State::tracking &&
-        core::validate(link.config()) == core::ConfigError::kOk) {
-      config = link.config();
-      app.configure(config);
-      every = period_ms(config);
-      start_request = true;  // a config from the operator's station means "weld with this"
+    switch (link.poll()) {
+      case hal::LinkEvent::config:
+        if (app.supervisor().state() != fw::State::tracking && core::validate(link.config()) == core::ConfigError::kOk) {
+          config = link.config();
+          app.configure(config);
+          every = period_ms(config);
+          operator_requests.on_start();  // a config from the operator's station means "weld with this"
+        }
+        break;
+      case hal::LinkEvent::command: operator_requests.on_command(link.command().code); break;
+      case hal::LinkEvent::sensor:  // the host link carries no sensors on the board
+      case hal::LinkEvent::none: break;
     }
     elapsed += tick.take();
     if (elapsed < every) continue;
     elapsed -= every;
     monitor.tick_started(cycles.now());
     fw::TickStatus status;
-    status.start_request = start_request;
+    operator_requests.apply(status);
     status.overrun_fault = monitor.fault();
     status.link_fault = false;  // telemetry loss must not stop a weld; it is counted instead
     const wire::ActuatorFrame& f = app.tick(ticks, status, monitor.overrun_last_tick() ? wire::kFwOverrun : 0u);
+    operator_requests.after_tick(app.supervisor().state());
     monitor.tick_finished(cycles.now());
     link.send(f);
     if (++ticks % 100u == 0u) {

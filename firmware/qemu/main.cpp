@@ -9,6 +9,7 @@
 #include "wmm/core/controller.hpp"
 #include "wmm/fw/build_id.hpp"
 #include "wmm/fw/control_app.hpp"
+#include "wmm/fw/operator.hpp"
 #include "wmm/fw/tick_monitor.hpp"
 #include "wmm/hal/link/host_link.hpp"
 #include "wmm/hal/link/semihost_serial.hpp"
@@ -37,6 +38,7 @@ template <class Serial>
 
   std::uint32_t ticks = 0;
   fw::State reported = fw::State::boot;
+  fw::OperatorRequests operator_requests;  // stop/clear commands (start is automatic here)
   for (;;) {
     switch (link.poll()) {
       case hal::LinkEvent::config: {
@@ -51,14 +53,17 @@ template <class Serial>
         link.send(hello);
         break;
       }
+      case hal::LinkEvent::command: operator_requests.on_command(link.command().code); break;
       case hal::LinkEvent::sensor: {
         monitor.tick_started(cycles.now());
         fw::TickStatus status;
+        operator_requests.apply(status);
         status.link_fault = link.fault();
         status.overrun_fault = monitor.fault();
         const wire::ActuatorFrame& f = app.tick(link.sensor().tick, status, link.fault() ? wire::kFwLinkError : 0u);
         monitor.tick_finished(cycles.now());
         const fw::State now = app.supervisor().state();
+        operator_requests.after_tick(now);
         if (now != reported && (now == fw::State::safe_stop || now == fw::State::fault)) {
           link.send(wire::ErrorReport{wire::ErrorCode::fault, 0, 0, static_cast<std::uint32_t>(app.supervisor().cause())});
         }

@@ -128,16 +128,15 @@ TEST(HostLink, WrongDirectionMessageIsReported) {
   EXPECT_EQ(r[0].detail, static_cast<std::uint32_t>(w::MsgType::actuator));
 }
 
-TEST(HostLink, BadConfigIsReportedNotApplied) {
-  FakeSerial s;
-  hal::HostLink<FakeSerial> link(s);
+namespace {
+// A config frame whose byte at `index` of the payload is `value`, with a valid CRC.
+void queue_spoilt_config(FakeSerial& s, std::size_t index, std::uint8_t value) {
   std::vector<std::uint8_t> buf(w::kMaxEncoded);
-  // A config whose wheel-law byte is 7: build the raw frame by hand with a valid CRC.
   std::vector<std::uint8_t> raw{w::kWireVersion, static_cast<std::uint8_t>(w::MsgType::config), 0, 0};
   std::vector<std::uint8_t> payload(w::kConfigSize);
   w::ByteWriter pw(payload.data(), payload.size());
   w::pack(pw, wmm::core::Config{});
-  payload[w::kConfigSize - 2] = 7;
+  payload[index] = value;
   raw.insert(raw.end(), payload.begin(), payload.end());
   const std::uint16_t crc = w::crc16(raw.data(), raw.size());
   raw.push_back(static_cast<std::uint8_t>(crc));
@@ -145,10 +144,29 @@ TEST(HostLink, BadConfigIsReportedNotApplied) {
   const std::size_t n = w::cobs_encode(raw.data(), raw.size(), buf.data(), buf.size());
   s.rx.insert(s.rx.end(), buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(n));
   s.rx.push_back(0);
+}
+}  // namespace
+
+TEST(HostLink, BadConfigIsReportedNotAppliedWithTheFieldIndex) {
+  FakeSerial s;
+  hal::HostLink<FakeSerial> link(s);
+  queue_spoilt_config(s, w::kConfigSize - 2, 7);  // wheel law 7
   EXPECT_EQ(link.poll(), hal::LinkEvent::none);
   const auto r = reports_in(s.tx);
   ASSERT_EQ(r.size(), 1u);
   EXPECT_EQ(r[0].code, w::ErrorCode::bad_config);
+  EXPECT_EQ(r[0].detail, static_cast<std::uint32_t>(wmm::core::ConfigError::kWheelLaw));
+}
+
+TEST(HostLink, BadConfigSwitchBitsReportTheSwitchesField) {
+  FakeSerial s;
+  hal::HostLink<FakeSerial> link(s);
+  queue_spoilt_config(s, w::kConfigSize - 1, 0x30);
+  EXPECT_EQ(link.poll(), hal::LinkEvent::none);
+  const auto r = reports_in(s.tx);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(r[0].code, w::ErrorCode::bad_config);
+  EXPECT_EQ(r[0].detail, static_cast<std::uint32_t>(wmm::core::ConfigError::kSwitches));
 }
 
 TEST(SeamLink, ReadingExpiresAfterMaxAgeTicks) {
@@ -166,4 +184,28 @@ TEST(SeamLink, ReadingExpiresAfterMaxAgeTicks) {
   f.valid = 0;                      // the tracker lost the seam
   queue(s, f, 1);
   EXPECT_FALSE(seam.read().valid);
+}
+
+TEST(HostLink, OperatorCommandFramesAreEvents) {
+  FakeSerial s;
+  hal::HostLink<FakeSerial> link(s);
+  queue(s, w::OperatorCommand{w::OperatorCode::clear}, 0);
+  EXPECT_EQ(link.poll(), hal::LinkEvent::command);
+  EXPECT_EQ(link.command().code, w::OperatorCode::clear);
+  queue(s, w::OperatorCommand{w::OperatorCode::stop}, 1);
+  EXPECT_EQ(link.poll(), hal::LinkEvent::command);
+  EXPECT_EQ(link.command().code, w::OperatorCode::stop);
+  EXPECT_TRUE(s.tx.empty());
+  EXPECT_FALSE(link.fault());
+}
+
+TEST(HostLink, UnknownOperatorCommandIsReported) {
+  FakeSerial s;
+  hal::HostLink<FakeSerial> link(s);
+  queue(s, w::OperatorCommand{static_cast<w::OperatorCode>(9)}, 0);
+  EXPECT_EQ(link.poll(), hal::LinkEvent::none);
+  const auto r = reports_in(s.tx);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(r[0].code, w::ErrorCode::unexpected_type);
+  EXPECT_EQ(r[0].detail, static_cast<std::uint32_t>(w::MsgType::command));
 }

@@ -72,6 +72,7 @@ enum class ConfigError : std::uint8_t {
   kSinTheta2Min,    // need 1/64 < sin_theta2_min < 1 when singularity_guard
   kJointRateMax,    // must be > 0 when limit_joint_rates
   kWheelRateMax,    // must be > 0 when limit_wheel_rates
+  kSwitches,        // unknown robustness switch bits (wire decoding only; validate never returns it)
 };
 [[nodiscard]] ConfigError validate(const Config& config);
 [[nodiscard]] const char* config_field_name(ConfigError error);

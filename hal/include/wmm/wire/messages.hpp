@@ -19,6 +19,7 @@ enum class MsgType : std::uint8_t {
   actuator = 4,  // firmware → host (PIL) or actuator log: one tick's outputs
   error = 5,     // either way: a detected fault of the link or the firmware
   status = 6,    // firmware → host, every so many ticks: health figures
+  command = 7,   // host/operator station → firmware: start, stop, clear a safe stop
 };
 
 // Bits of SensorFrame::valid.
@@ -70,10 +71,21 @@ enum class ErrorCode : std::uint8_t {
   sequence_gap = 1,        // detail: frames lost; expected/got sequence numbers
   sequence_duplicate = 2,  // a frame came twice
   corrupted = 3,           // detail: decoder errors (CRC, COBS, length, ...) since last report
-  bad_config = 4,          // detail: index of the offending field
+  bad_config = 4,          // detail: the offending field, as its core::ConfigError index
   unexpected_type = 5,     // detail: the message type
   overrun = 6,             // detail: overrun count
   fault = 7,               // supervisor entered fault; detail: its cause
+};
+
+// Operator commands (MsgType::command). The supervisor acts on them at the next control tick:
+// start = leave armed for tracking (latched until tracking starts, dropped by a stop, a safe
+// stop or a fault); stop = tracking → safe_stop (cause stop_request); clear = safe_stop → idle.
+// A fault is only left by a reset.
+enum class OperatorCode : std::uint8_t { none = 0, start = 1, stop = 2, clear = 3 };
+
+struct OperatorCommand {
+  OperatorCode code = OperatorCode::none;
+  friend bool operator==(const OperatorCommand&, const OperatorCommand&) = default;
 };
 
 struct Status {
@@ -100,6 +112,7 @@ constexpr std::size_t kSensorSize = 45;
 constexpr std::size_t kActuatorSize = 77;
 constexpr std::size_t kErrorSize = 9;
 constexpr std::size_t kStatusSize = 24;
+constexpr std::size_t kCommandSize = 1;
 constexpr std::size_t kMaxPayload = kConfigSize;
 
 // Payload size of a known type, 0 for an unknown one.
@@ -111,6 +124,7 @@ constexpr std::size_t payload_size(std::uint8_t type) {
     case MsgType::actuator: return kActuatorSize;
     case MsgType::error: return kErrorSize;
     case MsgType::status: return kStatusSize;
+    case MsgType::command: return kCommandSize;
   }
   return 0;
 }
@@ -223,6 +237,15 @@ constexpr bool unpack(ByteReader& r, Status& m) {
   return r.exact();
 }
 
+constexpr void pack(ByteWriter& w, const OperatorCommand& m) { w.u8(static_cast<std::uint8_t>(m.code)); }
+// False on an unknown command code.
+constexpr bool unpack(ByteReader& r, OperatorCommand& m) {
+  const std::uint8_t c = r.u8();
+  if (c > static_cast<std::uint8_t>(OperatorCode::clear)) return false;
+  m.code = static_cast<OperatorCode>(c);
+  return r.exact();
+}
+
 // core::Config: 27 raw words, then wheel law and robustness switches (one byte each).
 namespace detail {
 template <class T>
@@ -290,6 +313,15 @@ constexpr bool unpack(ByteReader& r, core::Config& c) {
   return r.exact();
 }
 
+// Which field made unpack(Config) fail, as the core::ConfigError index that bad_config reports
+// (kOk if the payload decodes).
+constexpr core::ConfigError config_payload_error(const std::uint8_t* p, std::size_t n) {
+  if (n != kConfigSize) return core::ConfigError::kOk;  // the frame decoder rejects this first
+  if (p[kConfigSize - 2] > static_cast<std::uint8_t>(core::WheelLaw::frozen)) return core::ConfigError::kWheelLaw;
+  if ((p[kConfigSize - 1] & ~0x0Fu) != 0u) return core::ConfigError::kSwitches;
+  return core::ConfigError::kOk;
+}
+
 template <class M>
 constexpr MsgType type_of();
 template <> constexpr MsgType type_of<Hello>() { return MsgType::hello; }
@@ -298,5 +330,6 @@ template <> constexpr MsgType type_of<SensorFrame>() { return MsgType::sensor; }
 template <> constexpr MsgType type_of<ActuatorFrame>() { return MsgType::actuator; }
 template <> constexpr MsgType type_of<ErrorReport>() { return MsgType::error; }
 template <> constexpr MsgType type_of<Status>() { return MsgType::status; }
+template <> constexpr MsgType type_of<OperatorCommand>() { return MsgType::command; }
 
 }  // namespace wmm::wire

@@ -10,7 +10,7 @@
 
 namespace wmm::hal {
 
-enum class LinkEvent : std::uint8_t { none, config, sensor };
+enum class LinkEvent : std::uint8_t { none, config, sensor, command };
 
 template <SerialLink Serial>
 class HostLink {
@@ -48,6 +48,7 @@ class HostLink {
 
   [[nodiscard]] const core::Config& config() const { return config_; }
   [[nodiscard]] const wire::SensorFrame& sensor() const { return sensor_; }
+  [[nodiscard]] const wire::OperatorCommand& command() const { return command_; }
   [[nodiscard]] bool fault() const { return fault_; }
   [[nodiscard]] const wire::DecodeErrors& errors() const { return decoder_.errors(); }
   [[nodiscard]] const wire::SequenceCheck& sequence() const { return rx_seq_; }
@@ -66,11 +67,13 @@ class HostLink {
     }
     if (f.type == wire::MsgType::config) {
       if (!wire::decode_payload(f, config_)) {
-        report(wire::ErrorCode::bad_config, expected, f.seq, 0);
+        report(wire::ErrorCode::bad_config, expected, f.seq,
+               static_cast<std::uint32_t>(wire::config_payload_error(f.payload, f.size)));
         return LinkEvent::none;
       }
       return LinkEvent::config;
     }
+    if (f.type == wire::MsgType::command && wire::decode_payload(f, command_)) return LinkEvent::command;
     if (f.type == wire::MsgType::sensor && wire::decode_payload(f, sensor_)) return LinkEvent::sensor;
     report(wire::ErrorCode::unexpected_type, expected, f.seq, static_cast<std::uint32_t>(f.type));
     return LinkEvent::none;
@@ -84,6 +87,7 @@ class HostLink {
   bool fault_ = false;
   core::Config config_{};
   wire::SensorFrame sensor_{};
+  wire::OperatorCommand command_{};
   std::array<std::uint8_t, wire::kMaxEncoded> buf_{};
 };
 
