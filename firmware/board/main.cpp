@@ -5,6 +5,7 @@
 #include "wmm/fw/build_id.hpp"
 #include "wmm/fw/control_app.hpp"
 #include "wmm/fw/operator.hpp"
+#include "wmm/fw/schedule.hpp"
 #include "wmm/fw/tick_monitor.hpp"
 #include "wmm/fw/wheel_drive.hpp"
 #include "wmm/hal/link/host_link.hpp"
@@ -100,13 +101,9 @@ int main() {
   core::Config config = default_config();
   app.configure(config);
 
-  auto period_ms = [](const core::Config& c) {
-    const std::int64_t ms = (std::int64_t{c.period.raw()} * 1000 + (1 << 29)) >> 30;
-    return static_cast<std::uint32_t>(ms < 1 ? 1 : ms);
-  };
-  std::uint32_t every = period_ms(config);
-  fw::TickMonitor monitor({every * (g_clock.sysclk_hz / kInnerHz), g_clock.sysclk_hz / 5000u,
-                           every * (g_clock.sysclk_hz / kInnerHz) / 2u, 3});
+  fw::PeriodicSchedule schedule({kInnerHz, g_clock.sysclk_hz, kWatchdogMs});
+  (void)schedule.set_period(config.period);  // 10 ms: whole ms, covered by the watchdog
+  fw::TickMonitor& monitor = schedule.monitor();
 
   static st::SysTickTimer<> tick(st::block<st::SysTickRegs>(st::addr::kSysTick), g_clock.sysclk_hz);
   g_tick = &tick;
@@ -116,25 +113,28 @@ int main() {
   watchdog.start(kWatchdogMs);
   link.send(wire::Hello{fw::build_id(), 1, static_cast<std::uint8_t>(app.supervisor().state())});
 
-  std::uint32_t elapsed = 0, ticks = 0;
+  std::uint32_t ticks = 0;
   fw::OperatorRequests operator_requests;  // start/stop/clear from USART1 (wire::OperatorCommand)
   for (;;) {
     switch (link.poll()) {
-      case hal::LinkEvent::config:
-        if (app.supervisor().state() != fw::State::tracking && core::validate(link.config()) == core::ConfigError::kOk) {
-          config = link.config();
-          app.configure(config);
-          every = period_ms(config);
-          operator_requests.on_start();  // a config from the operator's station means "weld with this"
+      case hal::LinkEvent::config: {
+        if (app.supervisor().state() == fw::State::tracking) break;  // never swap the law mid-weld
+        core::ConfigError err = core::validate(link.config());
+        if (err == core::ConfigError::kOk) err = schedule.set_period(link.config().period);
+        if (err != core::ConfigError::kOk) {  // telemetry only: the board keeps its config
+          link.send(wire::ErrorReport{wire::ErrorCode::bad_config, 0, 0, static_cast<std::uint32_t>(err)});
+          break;
         }
+        config = link.config();
+        app.configure(config);
+        operator_requests.on_start();  // a config from the operator's station means "weld with this"
         break;
+      }
       case hal::LinkEvent::command: operator_requests.on_command(link.command().code); break;
       case hal::LinkEvent::sensor:  // the host link carries no sensors on the board
       case hal::LinkEvent::none: break;
     }
-    elapsed += tick.take();
-    if (elapsed < every) continue;
-    elapsed -= every;
+    if (!schedule.due(tick.take())) continue;
     monitor.tick_started(cycles.now());
     fw::TickStatus status;
     operator_requests.apply(status);

@@ -17,6 +17,15 @@ class TickMonitor {
  public:
   explicit TickMonitor(const TickTiming& t = {}) : t_(t) {}
 
+  // A new period (a config with another control period): the next tick starts a new phase and
+  // a new run of consecutive overruns; counts, worst duration and a latched fault stay.
+  void set_timing(const TickTiming& t) {
+    t_ = t;
+    phased_ = false;
+    run_ = 0;
+  }
+  [[nodiscard]] const TickTiming& timing() const { return t_; }
+
   void tick_started(std::uint32_t now) {
     start_ = now;
     overrun_this_tick_ = false;
