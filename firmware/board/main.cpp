@@ -5,6 +5,7 @@
 #include "wmm/fw/build_id.hpp"
 #include "wmm/fw/control_app.hpp"
 #include "wmm/fw/operator.hpp"
+#include "wmm/fw/reports.hpp"
 #include "wmm/fw/schedule.hpp"
 #include "wmm/fw/tick_monitor.hpp"
 #include "wmm/fw/wheel_drive.hpp"
@@ -115,6 +116,7 @@ int main() {
 
   std::uint32_t ticks = 0;
   fw::OperatorRequests operator_requests;  // start/stop/clear from USART1 (wire::OperatorCommand)
+  fw::EventReports events;
   for (;;) {
     switch (link.poll()) {
       case hal::LinkEvent::config: {
@@ -140,13 +142,18 @@ int main() {
     operator_requests.apply(status);
     status.overrun_fault = monitor.fault();
     status.link_fault = false;  // telemetry loss must not stop a weld; it is counted instead
-    const wire::ActuatorFrame& f = app.tick(ticks, status, monitor.overrun_last_tick() ? wire::kFwOverrun : 0u);
+    const wire::ActuatorFrame& f = app.tick(ticks, status, 0u);
     operator_requests.after_tick(app.supervisor().state());
     monitor.tick_finished(cycles.now());
+    // After tick_finished: kFwOverrun covers a late start and a long tick of this same tick.
+    if (monitor.overrun_last_tick()) app.add_fw_flags(wire::kFwOverrun);
+    events.after_tick(monitor, app.supervisor(), [&](const wire::ErrorReport& e) { link.send(e); });
     link.send(f);
     if (++ticks % 100u == 0u) {
+      const wire::SequenceCheck& sq = board.seam.sequence();
       link.send(wire::Status{ticks, wmm_rt_stack_used(), monitor.worst_duration(), monitor.overruns(),
-                             link.errors().total(), g_clock.sysclk_hz});
+                             link.errors().total(), g_clock.sysclk_hz, board.seam.errors().total() + sq.gaps(),
+                             host_uart.overruns() + seam_uart.overruns()});
     }
     watchdog.kick();
   }

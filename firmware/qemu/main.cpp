@@ -10,6 +10,7 @@
 #include "wmm/fw/build_id.hpp"
 #include "wmm/fw/control_app.hpp"
 #include "wmm/fw/operator.hpp"
+#include "wmm/fw/reports.hpp"
 #include "wmm/fw/tick_monitor.hpp"
 #include "wmm/hal/link/host_link.hpp"
 #include "wmm/hal/link/semihost_serial.hpp"
@@ -37,7 +38,7 @@ template <class Serial>
   link.send(hello);  // the receiver is on: the host may talk now
 
   std::uint32_t ticks = 0;
-  fw::State reported = fw::State::boot;
+  fw::EventReports events;
   fw::OperatorRequests operator_requests;  // stop/clear commands (start is automatic here)
   for (;;) {
     switch (link.poll()) {
@@ -62,17 +63,17 @@ template <class Serial>
         status.overrun_fault = monitor.fault();
         const wire::ActuatorFrame& f = app.tick(link.sensor().tick, status, link.fault() ? wire::kFwLinkError : 0u);
         monitor.tick_finished(cycles.now());
-        const fw::State now = app.supervisor().state();
-        operator_requests.after_tick(now);
-        if (now != reported && (now == fw::State::safe_stop || now == fw::State::fault)) {
-          link.send(wire::ErrorReport{wire::ErrorCode::fault, 0, 0, static_cast<std::uint32_t>(app.supervisor().cause())});
-        }
-        reported = now;
+        if (monitor.overrun_last_tick()) app.add_fw_flags(wire::kFwOverrun);  // never in lockstep
+        operator_requests.after_tick(app.supervisor().state());
+        events.after_tick(monitor, app.supervisor(), [&](const wire::ErrorReport& e) { link.send(e); });
         link.send(f);
         if (++ticks % kStatusEvery == 0u) {
           const wire::DecodeErrors& e = link.errors();
+          std::uint32_t uart_overruns = 0;
+          if constexpr (requires { serial.overruns(); }) uart_overruns = serial.overruns();
           link.send(wire::Status{ticks, wmm_rt_stack_used(), monitor.worst_duration(), monitor.overruns(),
-                                 e.total() + link.sequence().gaps() + link.sequence().duplicates(), kTim2Hz});
+                                 e.total() + link.sequence().gaps() + link.sequence().duplicates(), kTim2Hz, 0,
+                                 uart_overruns});
         }
         break;
       }
@@ -93,6 +94,7 @@ class SleepingUsart {
     *kNvicIser1 = kUsart1Bit;
   }
   void write(const std::uint8_t* p, std::size_t n) { u_.write(p, n); }
+  [[nodiscard]] std::uint32_t overruns() const { return u_.overruns(); }
   bool read(std::uint8_t& b) {
     if (u_.read(b)) return true;
     *kNvicIcpr1 = kUsart1Bit;  // forget the last byte's wake-up...

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "wmm/fw/control_app.hpp"
+#include "wmm/fw/tick_monitor.hpp"
 
 namespace core = wmm::core;
 namespace fw = wmm::fw;
@@ -207,4 +208,26 @@ TEST(AppWithCore, FrameWordsEqualTheCoresOutputs) {
     EXPECT_EQ(f.core_flags, o.flags) << k;
     EXPECT_EQ(f.saturations, o.saturations) << k;
   }
+}
+
+TEST_F(App, LongTickVerdictAfterTickFinishedReachesThisTicksFrame) {
+  // The board's order: tick_started, app.tick, tick_finished, then the monitor's verdict (which
+  // only now knows the tick ran long) is added to the frame that is about to be sent.
+  fw::ControlApp<FakeHal, ScriptedController> app(hal_, {});
+  app.configure(config());
+  fw::TickMonitor monitor({1000, 10, 500, 3});
+  monitor.tick_started(0);
+  app.tick(0, {}, 0);
+  monitor.tick_finished(100);
+  EXPECT_FALSE(monitor.overrun_last_tick());
+  monitor.tick_started(1000);
+  app.tick(1, {}, 0);
+  EXPECT_FALSE(monitor.overrun_last_tick());  // read here (as before) it would miss the long tick
+  monitor.tick_finished(1000 + 600);
+  ASSERT_TRUE(monitor.overrun_last_tick());
+  app.add_fw_flags(w::kFwOverrun);
+  EXPECT_NE(app.frame().fw_flags & w::kFwOverrun, 0u);
+  EXPECT_NE(app.frame().fw_flags & w::kFwTorchOn, 0u);  // the tick's own flags stay
+  app.tick(2, {}, 0);
+  EXPECT_EQ(app.frame().fw_flags & w::kFwOverrun, 0u);  // a new frame starts clean
 }

@@ -209,3 +209,20 @@ TEST(HostLink, UnknownOperatorCommandIsReported) {
   EXPECT_EQ(r[0].code, w::ErrorCode::unexpected_type);
   EXPECT_EQ(r[0].detail, static_cast<std::uint32_t>(w::MsgType::command));
 }
+
+TEST(HostLink, CorruptedReportsCountTheErrorsSinceTheLastReport) {
+  FakeSerial s;
+  hal::HostLink<FakeSerial> link(s);
+  for (std::uint16_t k = 0; k < 3; ++k) {
+    queue(s, sensor(k), k);
+    s.rx[5] ^= 0x10;  // each frame damaged: one decoder error each
+    EXPECT_EQ(link.poll(), hal::LinkEvent::none);
+  }
+  EXPECT_EQ(link.errors().total(), 3u);
+  const auto r = reports_in(s.tx);
+  ASSERT_EQ(r.size(), 3u);
+  for (const auto& e : r) {
+    EXPECT_EQ(e.code, w::ErrorCode::corrupted);
+    EXPECT_EQ(e.detail, 1u);  // not the running total 1, 2, 3
+  }
+}

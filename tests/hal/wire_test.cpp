@@ -225,7 +225,7 @@ TEST(Wire, RoundTripEveryType) {
   ASSERT_TRUE(w::decode_payload(dec.frame(), e2));
   EXPECT_EQ(e2, e);
 
-  const w::Status st{1000, 2048, 123456, 2, 0, 168000000};
+  const w::Status st{1000, 2048, 123456, 2, 0, 168000000, 17, 3};
   ASSERT_EQ(feed(dec, frame_of(st, 8)), 1);
   w::Status st2;
   ASSERT_TRUE(w::decode_payload(dec.frame(), st2));

@@ -65,7 +65,7 @@ std::string PilBackend::report() const {
   if (s.have_firmware_status) {
     o << "; firmware stack used " << s.firmware.stack_used << " B, worst tick " << s.firmware.worst_tick
       << " counts of " << s.firmware.counter_hz << " Hz, overruns " << s.firmware.overruns << ", link errors "
-      << s.firmware.link_errors;
+      << s.firmware.link_errors << ", uart overruns " << s.firmware.uart_overruns;
   }
   return o.str();
 }

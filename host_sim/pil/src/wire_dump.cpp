@@ -61,8 +61,9 @@ int main(int argc, char** argv) {
     } else if (w::decode_payload(fr, s)) {
       ++types["status"];
       if (verbose) {
-        std::printf("%5u status ticks %u stack %u worst_tick %u overruns %u link_errors %u\n", fr.seq, s.ticks,
-                    s.stack_used, s.worst_tick, s.overruns, s.link_errors);
+        std::printf("%5u status ticks %u stack %u worst_tick %u overruns %u link_errors %u seam_errors %u"
+                    " uart_overruns %u\n", fr.seq, s.ticks, s.stack_used, s.worst_tick, s.overruns, s.link_errors,
+                    s.seam_errors, s.uart_overruns);
       }
     } else if (w::decode_payload(fr, e)) {
       ++types["error"];

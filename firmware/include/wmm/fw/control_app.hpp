@@ -85,6 +85,10 @@ class ControlApp {
     return f;
   }
 
+  // Events known only after the tick ran (e.g. the tick monitor's long-tick verdict after
+  // tick_finished) go into the frame before it is sent.
+  void add_fw_flags(std::uint32_t flags) { frame_.fw_flags |= flags; }
+
   [[nodiscard]] const Supervisor& supervisor() const { return supervisor_; }
   [[nodiscard]] const wire::ActuatorFrame& frame() const { return frame_; }
   [[nodiscard]] const std::array<core::Angle, 3>& joint_targets() const { return theta_d_; }

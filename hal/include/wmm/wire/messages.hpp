@@ -70,10 +70,11 @@ enum class ErrorCode : std::uint8_t {
   none = 0,
   sequence_gap = 1,        // detail: frames lost; expected/got sequence numbers
   sequence_duplicate = 2,  // a frame came twice
-  corrupted = 3,           // detail: decoder errors (CRC, COBS, length, ...) since last report
+  corrupted = 3,           // detail: decoder errors (CRC, COBS, length, ...) since the last corrupted
+                           // report (one report per poll that saw errors; Status.link_errors has the total)
   bad_config = 4,          // detail: the offending field, as its core::ConfigError index
   unexpected_type = 5,     // detail: the message type
-  overrun = 6,             // detail: overrun count
+  overrun = 6,             // sent once, when the tick monitor declares its overrun fault; detail: overruns so far
   fault = 7,               // supervisor entered fault; detail: its cause
 };
 
@@ -95,6 +96,8 @@ struct Status {
   std::uint32_t overruns = 0;        // late or long ticks
   std::uint32_t link_errors = 0;     // decoder errors + sequence problems seen by the firmware
   std::uint32_t counter_hz = 0;      // rate of the cycle counter behind worst_tick
+  std::uint32_t seam_errors = 0;     // seam link (board USART2): decoder errors + sequence gaps; 0 in PIL
+  std::uint32_t uart_overruns = 0;   // USART receive overruns (ORE), all USARTs the image reads
   friend bool operator==(const Status&, const Status&) = default;
 };
 
@@ -111,7 +114,7 @@ constexpr std::size_t kConfigSize = 27 * 4 + 2;
 constexpr std::size_t kSensorSize = 45;
 constexpr std::size_t kActuatorSize = 77;
 constexpr std::size_t kErrorSize = 9;
-constexpr std::size_t kStatusSize = 24;
+constexpr std::size_t kStatusSize = 32;
 constexpr std::size_t kCommandSize = 1;
 constexpr std::size_t kMaxPayload = kConfigSize;
 
@@ -226,6 +229,8 @@ constexpr void pack(ByteWriter& w, const Status& m) {
   w.u32(m.overruns);
   w.u32(m.link_errors);
   w.u32(m.counter_hz);
+  w.u32(m.seam_errors);
+  w.u32(m.uart_overruns);
 }
 constexpr bool unpack(ByteReader& r, Status& m) {
   m.ticks = r.u32();
@@ -234,6 +239,8 @@ constexpr bool unpack(ByteReader& r, Status& m) {
   m.overruns = r.u32();
   m.link_errors = r.u32();
   m.counter_hz = r.u32();
+  m.seam_errors = r.u32();
+  m.uart_overruns = r.u32();
   return r.exact();
 }
 

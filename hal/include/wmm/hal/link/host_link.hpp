@@ -22,9 +22,11 @@ class HostLink {
     std::uint8_t b = 0;
     while (serial_.read(b)) {
       const bool done = decoder_.push(b);
-      if (decoder_.errors().total() != reported_errors_) {
-        reported_errors_ = decoder_.errors().total();
-        report(wire::ErrorCode::corrupted, rx_seq_.expected(), rx_seq_.expected(), reported_errors_);
+      const std::uint32_t total = decoder_.errors().total();
+      if (total != reported_errors_) {  // detail: errors since the last corrupted report
+        const std::uint32_t since = total - reported_errors_;
+        reported_errors_ = total;
+        report(wire::ErrorCode::corrupted, rx_seq_.expected(), rx_seq_.expected(), since);
       }
       if (done) {
         const LinkEvent e = accept(decoder_.frame());
