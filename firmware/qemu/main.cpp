@@ -9,6 +9,7 @@
 #include "wmm/core/controller.hpp"
 #include "wmm/fw/build_id.hpp"
 #include "wmm/fw/control_app.hpp"
+#include "wmm/fw/link_watch.hpp"
 #include "wmm/fw/operator.hpp"
 #include "wmm/fw/reports.hpp"
 #include "wmm/fw/tick_monitor.hpp"
@@ -40,8 +41,36 @@ template <class Serial>
   std::uint32_t ticks = 0;
   fw::EventReports events;
   fw::OperatorRequests operator_requests;  // stop/clear commands (start is automatic here)
+  fw::LinkWatch watch;                     // no frame for kLinkTimeoutPeriods while tracking: link fault
+  bool timed_out = false;
+
+  // One control tick on the newest sensor frame; a timeout tick reuses the last one (its
+  // readings are only held, never driven: the supervisor goes to fault first).
+  auto run_tick = [&](std::uint32_t tick_no) {
+    monitor.tick_started(cycles.now());
+    fw::TickStatus status;
+    operator_requests.apply(status);
+    status.link_fault = link.fault() || timed_out;
+    status.overrun_fault = monitor.fault();
+    const wire::ActuatorFrame& f = app.tick(tick_no, status, status.link_fault ? wire::kFwLinkError : 0u);
+    monitor.tick_finished(cycles.now());
+    if (monitor.overrun_last_tick()) app.add_fw_flags(wire::kFwOverrun);  // never in lockstep
+    operator_requests.after_tick(app.supervisor().state());
+    events.after_tick(monitor, app.supervisor(), [&](const wire::ErrorReport& e) { link.send(e); });
+    link.send(f);
+    if (++ticks % kStatusEvery == 0u) {
+      const wire::DecodeErrors& e = link.errors();
+      std::uint32_t uart_overruns = 0;
+      if constexpr (requires { serial.overruns(); }) uart_overruns = serial.overruns();
+      link.send(wire::Status{ticks, wmm_rt_stack_used(), monitor.worst_duration(), monitor.overruns(),
+                             e.total() + link.sequence().gaps() + link.sequence().duplicates(), kTim2Hz, 0,
+                             uart_overruns});
+    }
+  };
+
   for (;;) {
-    switch (link.poll()) {
+    const hal::LinkEvent event = link.poll();
+    switch (event) {
       case hal::LinkEvent::config: {
         const core::ConfigError err = core::validate(link.config());
         if (err != core::ConfigError::kOk) {
@@ -49,35 +78,23 @@ template <class Serial>
           break;
         }
         app.configure(link.config());
+        watch.set_limit(fw::timeout_counts(link.config().period, kTim2Hz, fw::kLinkTimeoutPeriods));
         hello.configured = 1;
         hello.state = static_cast<std::uint8_t>(app.supervisor().state());
         link.send(hello);
         break;
       }
       case hal::LinkEvent::command: operator_requests.on_command(link.command().code); break;
-      case hal::LinkEvent::sensor: {
-        monitor.tick_started(cycles.now());
-        fw::TickStatus status;
-        operator_requests.apply(status);
-        status.link_fault = link.fault();
-        status.overrun_fault = monitor.fault();
-        const wire::ActuatorFrame& f = app.tick(link.sensor().tick, status, link.fault() ? wire::kFwLinkError : 0u);
-        monitor.tick_finished(cycles.now());
-        if (monitor.overrun_last_tick()) app.add_fw_flags(wire::kFwOverrun);  // never in lockstep
-        operator_requests.after_tick(app.supervisor().state());
-        events.after_tick(monitor, app.supervisor(), [&](const wire::ErrorReport& e) { link.send(e); });
-        link.send(f);
-        if (++ticks % kStatusEvery == 0u) {
-          const wire::DecodeErrors& e = link.errors();
-          std::uint32_t uart_overruns = 0;
-          if constexpr (requires { serial.overruns(); }) uart_overruns = serial.overruns();
-          link.send(wire::Status{ticks, wmm_rt_stack_used(), monitor.worst_duration(), monitor.overruns(),
-                                 e.total() + link.sequence().gaps() + link.sequence().duplicates(), kTim2Hz, 0,
-                                 uart_overruns});
-        }
-        break;
-      }
+      case hal::LinkEvent::sensor: run_tick(link.sensor().tick); break;
       case hal::LinkEvent::none: break;
+    }
+    // Quiet time counts only while tracking and from the last frame.
+    const std::uint32_t now = cycles.now();
+    if (event != hal::LinkEvent::none || app.supervisor().state() != fw::State::tracking) {
+      watch.restart(now);
+    } else if (!timed_out && watch.expired(now)) {
+      timed_out = true;
+      run_tick(link.sensor().tick + 1u);  // → fault (cause link), ErrorReport fault, torch off
     }
   }
 }
@@ -85,6 +102,8 @@ template <class Serial>
 // USART1 that sleeps in WFI while no byte is there, instead of spinning on SR: under QEMU the
 // spinning vCPU starves the I/O thread that delivers the next byte. Interrupts stay masked
 // (PRIMASK): a pending USART1 interrupt only wakes the core, and is cleared before sleeping.
+// SysTick (100 Hz) wakes it too, so that read() returns false at least every 10 ms and the
+// link timeout is checked while no byte comes.
 class SleepingUsart {
  public:
   explicit SleepingUsart(st::Usart<>& u) : u_(u) {}
@@ -92,12 +111,15 @@ class SleepingUsart {
     asm volatile("cpsid i" ::: "memory");
     u_.enable_rx_interrupt();
     *kNvicIser1 = kUsart1Bit;
+    static st::SysTickTimer<> wake(st::block<st::SysTickRegs>(st::addr::kSysTick), kQemuSysclkHz);
+    wake.start(100);  // its handler never runs (PRIMASK): the pending exception only wakes WFI
   }
   void write(const std::uint8_t* p, std::size_t n) { u_.write(p, n); }
   [[nodiscard]] std::uint32_t overruns() const { return u_.overruns(); }
   bool read(std::uint8_t& b) {
     if (u_.read(b)) return true;
     *kNvicIcpr1 = kUsart1Bit;  // forget the last byte's wake-up...
+    *kScbIcsr = kPendStClr;    // ...and the last SysTick's...
     if (u_.read(b)) return true;  // ...but not one that came meanwhile
     asm volatile("dsb\n\twfi" ::: "memory");
     return u_.read(b);
@@ -107,6 +129,9 @@ class SleepingUsart {
   static inline volatile std::uint32_t* const kNvicIser1 = reinterpret_cast<volatile std::uint32_t*>(0xE000E104u);
   static inline volatile std::uint32_t* const kNvicIcpr1 = reinterpret_cast<volatile std::uint32_t*>(0xE000E284u);
   static constexpr std::uint32_t kUsart1Bit = 1u << (37 - 32);  // USART1 is IRQ 37
+  static inline volatile std::uint32_t* const kScbIcsr = reinterpret_cast<volatile std::uint32_t*>(0xE000ED04u);
+  static constexpr std::uint32_t kPendStClr = 1u << 25;
+  static constexpr std::uint32_t kQemuSysclkHz = 168'000'000u;  // netduinoplus2 SYSCLK (SysTick core clock)
   st::Usart<>& u_;
 };
 
