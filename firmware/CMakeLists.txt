@@ -42,15 +42,23 @@ if(NOT WMM_FW_IMAGES)
   return()
 endif()
 
-execute_process(COMMAND git -C ${CMAKE_SOURCE_DIR} rev-parse --short HEAD
-  OUTPUT_VARIABLE _git_rev OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-set(WMM_BUILD_REV "${PROJECT_VERSION} ${_git_rev}")
+# The git revision in the build id is read at build time: wmm_build_rev runs on every build and
+# rewrites generated/wmm_build_rev.h only when the revision changed (firmware/build_rev.cmake).
+set(WMM_BUILD_REV_H ${CMAKE_CURRENT_BINARY_DIR}/generated/wmm_build_rev.h)
+add_custom_target(wmm_build_rev
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DVERSION=${PROJECT_VERSION} -DOUT=${WMM_BUILD_REV_H}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/build_rev.cmake
+  BYPRODUCTS ${WMM_BUILD_REV_H}
+  COMMENT "Build id: git revision"
+  VERBATIM)
 
 # wmm_firmware_image(name sources...) - an image with size report (flash, static RAM, stack).
 function(wmm_firmware_image name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE wmm_fw)
-  target_compile_definitions(${name} PRIVATE "WMM_BUILD_ID=\"${name} ${WMM_BUILD_REV}\"")
+  target_compile_definitions(${name} PRIVATE "WMM_IMAGE_NAME=\"${name}\"")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  add_dependencies(${name} wmm_build_rev)
   target_compile_options(${name} PRIVATE -fstack-usage -fcallgraph-info=su)
   wmm_strict(${name})
   wmm_arm_image(${name})

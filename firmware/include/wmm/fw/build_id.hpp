@@ -1,7 +1,14 @@
 #pragma once
-// The build id the firmware announces in its Hello frame (set by firmware/CMakeLists.txt).
+// The build id the firmware announces in its Hello frame: "<image> <version> <git short rev>".
+// Images get WMM_IMAGE_NAME from firmware/CMakeLists.txt and the revision from the generated
+// wmm_build_rev.h, which the wmm_build_rev target refreshes at build time.
 #include <array>
 #include <cstddef>
+
+#if defined(WMM_IMAGE_NAME) && !defined(WMM_BUILD_ID)
+#include "wmm_build_rev.h"
+#define WMM_BUILD_ID WMM_IMAGE_NAME " " WMM_BUILD_REV
+#endif
 
 #ifndef WMM_BUILD_ID
 #define WMM_BUILD_ID "wmm unknown build"
