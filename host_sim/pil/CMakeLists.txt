@@ -20,3 +20,7 @@ target_link_libraries(wmm-pil-compare PRIVATE wmm_pil wmm_warnings)
 # Decodes wire-format captures (board telemetry, the board-image smoke test under QEMU).
 add_executable(wmm-wire-dump src/wire_dump.cpp)
 target_link_libraries(wmm-wire-dump PRIVATE wmm_wire wmm_warnings)
+
+# Writes a host's side of a session (config + sensor frames) to a file (link-timeout test).
+add_executable(wmm-wire-gen src/wire_gen.cpp)
+target_link_libraries(wmm-wire-gen PRIVATE wmm_sim wmm_wire wmm_warnings)

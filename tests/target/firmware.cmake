@@ -48,3 +48,12 @@ add_test(NAME firmware.board_boots_idle_under_qemu
           -P ${CMAKE_SOURCE_DIR}/firmware/board_smoke.cmake)
 set_tests_properties(firmware.board_boots_idle_under_qemu PROPERTIES TIMEOUT 60 LABELS qemu
   PASS_REGULAR_EXPRESSION "summary: hello 1 configured 1 actuator [1-9][0-9]* status [0-9]+ error 0 boot 0 idle [1-9][0-9]* armed 0 tracking 0 safe_stop 0 fault 0 torch_on 0 decoder_errors 0 lost 0 duplicates 0")
+
+# The QEMU image's firmware-side link timeout (kLinkTimeoutPeriods = 500 → 5 s at 10 ms): the
+# host goes quiet after 20 ticks; the firmware must fault with cause link.
+add_test(NAME firmware.qemu_link_timeout
+  COMMAND /bin/sh ${CMAKE_CURRENT_SOURCE_DIR}/link_timeout.sh ${WMM_QEMU} $<TARGET_FILE:wmm_qemu>
+          ${WMM_HOST_BUILD_DIR}/host_sim/pil/wmm-wire-gen ${WMM_HOST_BUILD_DIR}/host_sim/pil/wmm-wire-dump
+          ${_scenarios}/paper-straight.json ${CMAKE_CURRENT_BINARY_DIR}/link_timeout)
+set_tests_properties(firmware.qemu_link_timeout PROPERTIES TIMEOUT 60 LABELS qemu
+  PASS_REGULAR_EXPRESSION "link timeout: fault \\(cause link\\)")
