@@ -4,12 +4,16 @@
 #include "wmm/core/controller.hpp"
 #include "wmm/fw/build_id.hpp"
 #include "wmm/fw/control_app.hpp"
+#include "wmm/fw/operator.hpp"
+#include "wmm/fw/reports.hpp"
+#include "wmm/fw/schedule.hpp"
 #include "wmm/fw/tick_monitor.hpp"
 #include "wmm/fw/wheel_drive.hpp"
 #include "wmm/hal/link/host_link.hpp"
 #include "wmm/hal/link/seam_link.hpp"
 #include "wmm/hal/stm32/clock.hpp"
 #include "wmm/hal/stm32/encoders.hpp"
+#include "wmm/hal/stm32/pins.hpp"
 #include "wmm/hal/stm32/servos.hpp"
 #include "wmm/hal/stm32/timing.hpp"
 #include "wmm/hal/stm32/usart.hpp"
@@ -24,7 +28,6 @@ namespace st = hal::stm32;
 
 constexpr std::uint32_t kInnerHz = 1000;  // wheel-speed loop and scheduler resolution
 constexpr std::uint32_t kWatchdogMs = 50;
-constexpr std::uint32_t kTorchPin = 5;    // PB5 drives the torch relay; low = off
 
 // The paper's scenario (control-law.md section 6) until the host sends another config.
 core::Config default_config() {
@@ -62,6 +65,12 @@ extern "C" void SysTick_Handler() {
 int main() {
   g_clock = st::clock_setup(st::block<st::RccRegs>(st::addr::kRcc), st::block<st::FlashRegs>(st::addr::kFlash));
   st::enable_peripheral_clocks(st::block<st::RccRegs>(st::addr::kRcc));
+  // Every pin of the board (st::kBoardPins): port clocks, AF/analog/output modes.
+  st::configure_pins(st::block<st::RccRegs>(st::addr::kRcc),
+                     {&st::block<st::GpioRegs>(st::addr::kGpioA), &st::block<st::GpioRegs>(st::addr::kGpioB),
+                      &st::block<st::GpioRegs>(st::addr::kGpioC), &st::block<st::GpioRegs>(st::addr::kGpioD),
+                      &st::block<st::GpioRegs>(st::addr::kGpioE)},
+                     st::kBoardPins);
 
   static st::Usart<> host_uart(st::block<st::UsartRegs>(st::addr::kUsart1));
   static st::Usart<> seam_uart(st::block<st::UsartRegs>(st::addr::kUsart2));
@@ -78,7 +87,7 @@ int main() {
       st::PwmServos<>(st::block<st::TimRegs>(st::addr::kTim5), st::block<st::AdcRegs>(st::addr::kAdc1),
                       g_clock.apb1_timer_hz, cal),
       fw::ClosedLoopWheels<st::QuadratureEncoders<>, st::HBridgePwm<>>(encoders, pwm, fw::WheelPiConfig{}),
-      st::GpioOutput<>(st::block<st::GpioRegs>(st::addr::kGpioB), kTorchPin)};
+      st::GpioOutput<>(st::block<st::GpioRegs>(st::addr::kGpioB), st::pin_of(st::PinRole::torch).pin)};
   board.torch.start();
   board.joints.start();
 
@@ -93,13 +102,9 @@ int main() {
   core::Config config = default_config();
   app.configure(config);
 
-  auto period_ms = [](const core::Config& c) {
-    const std::int64_t ms = (std::int64_t{c.period.raw()} * 1000 + (1 << 29)) >> 30;
-    return static_cast<std::uint32_t>(ms < 1 ? 1 : ms);
-  };
-  std::uint32_t every = period_ms(config);
-  fw::TickMonitor monitor({every * (g_clock.sysclk_hz / kInnerHz), g_clock.sysclk_hz / 5000u,
-                           every * (g_clock.sysclk_hz / kInnerHz) / 2u, 3});
+  fw::PeriodicSchedule schedule({kInnerHz, g_clock.sysclk_hz, kWatchdogMs});
+  (void)schedule.set_period(config.period);  // 10 ms: whole ms, covered by the watchdog
+  fw::TickMonitor& monitor = schedule.monitor();
 
   static st::SysTickTimer<> tick(st::block<st::SysTickRegs>(st::addr::kSysTick), g_clock.sysclk_hz);
   g_tick = &tick;
@@ -109,30 +114,46 @@ int main() {
   watchdog.start(kWatchdogMs);
   link.send(wire::Hello{fw::build_id(), 1, static_cast<std::uint8_t>(app.supervisor().state())});
 
-  std::uint32_t elapsed = 0, ticks = 0;
-  bool start_request = false;
+  std::uint32_t ticks = 0;
+  fw::OperatorRequests operator_requests;  // start/stop/clear from USART1 (wire::OperatorCommand)
+  fw::EventReports events;
   for (;;) {
-    if (link.poll() == hal::LinkEvent::config && app.supervisor().state() != fw::State::tracking &&
-        core::validate(link.config()) == core::ConfigError::kOk) {
-      config = link.config();
-      app.configure(config);
-      every = period_ms(config);
-      start_request = true;  // a config from the operator's station means "weld with this"
+    switch (link.poll()) {
+      case hal::LinkEvent::config: {
+        if (app.supervisor().state() == fw::State::tracking) break;  // never swap the law mid-weld
+        core::ConfigError err = core::validate(link.config());
+        if (err == core::ConfigError::kOk) err = schedule.set_period(link.config().period);
+        if (err != core::ConfigError::kOk) {  // telemetry only: the board keeps its config
+          link.send(wire::ErrorReport{wire::ErrorCode::bad_config, 0, 0, static_cast<std::uint32_t>(err)});
+          break;
+        }
+        config = link.config();
+        app.configure(config);
+        operator_requests.on_start();  // a config from the operator's station means "weld with this"
+        break;
+      }
+      case hal::LinkEvent::command: operator_requests.on_command(link.command().code); break;
+      case hal::LinkEvent::sensor:  // the host link carries no sensors on the board
+      case hal::LinkEvent::none: break;
     }
-    elapsed += tick.take();
-    if (elapsed < every) continue;
-    elapsed -= every;
+    if (!schedule.due(tick.take())) continue;
     monitor.tick_started(cycles.now());
     fw::TickStatus status;
-    status.start_request = start_request;
+    operator_requests.apply(status);
     status.overrun_fault = monitor.fault();
     status.link_fault = false;  // telemetry loss must not stop a weld; it is counted instead
-    const wire::ActuatorFrame& f = app.tick(ticks, status, monitor.overrun_last_tick() ? wire::kFwOverrun : 0u);
+    const wire::ActuatorFrame& f = app.tick(ticks, status, 0u);
+    operator_requests.after_tick(app.supervisor().state());
     monitor.tick_finished(cycles.now());
+    // After tick_finished: kFwOverrun covers a late start and a long tick of this same tick.
+    if (monitor.overrun_last_tick()) app.add_fw_flags(wire::kFwOverrun);
+    events.after_tick(monitor, app.supervisor(), [&](const wire::ErrorReport& e) { link.send(e); });
     link.send(f);
     if (++ticks % 100u == 0u) {
+      const wire::SequenceCheck& sq = board.seam.sequence();
       link.send(wire::Status{ticks, wmm_rt_stack_used(), monitor.worst_duration(), monitor.overruns(),
-                             link.errors().total(), g_clock.sysclk_hz});
+                             link.errors().total(), g_clock.sysclk_hz, board.seam.errors().total() + sq.gaps(),
+                             host_uart.overruns() + seam_uart.overruns()});
     }
     watchdog.kick();
   }

@@ -10,7 +10,7 @@
 
 namespace wmm::hal {
 
-enum class LinkEvent : std::uint8_t { none, config, sensor };
+enum class LinkEvent : std::uint8_t { none, config, sensor, command };
 
 template <SerialLink Serial>
 class HostLink {
@@ -22,9 +22,11 @@ class HostLink {
     std::uint8_t b = 0;
     while (serial_.read(b)) {
       const bool done = decoder_.push(b);
-      if (decoder_.errors().total() != reported_errors_) {
-        reported_errors_ = decoder_.errors().total();
-        report(wire::ErrorCode::corrupted, rx_seq_.expected(), rx_seq_.expected(), reported_errors_);
+      const std::uint32_t total = decoder_.errors().total();
+      if (total != reported_errors_) {  // detail: errors since the last corrupted report
+        const std::uint32_t since = total - reported_errors_;
+        reported_errors_ = total;
+        report(wire::ErrorCode::corrupted, rx_seq_.expected(), rx_seq_.expected(), since);
       }
       if (done) {
         const LinkEvent e = accept(decoder_.frame());
@@ -48,6 +50,7 @@ class HostLink {
 
   [[nodiscard]] const core::Config& config() const { return config_; }
   [[nodiscard]] const wire::SensorFrame& sensor() const { return sensor_; }
+  [[nodiscard]] const wire::OperatorCommand& command() const { return command_; }
   [[nodiscard]] bool fault() const { return fault_; }
   [[nodiscard]] const wire::DecodeErrors& errors() const { return decoder_.errors(); }
   [[nodiscard]] const wire::SequenceCheck& sequence() const { return rx_seq_; }
@@ -66,11 +69,13 @@ class HostLink {
     }
     if (f.type == wire::MsgType::config) {
       if (!wire::decode_payload(f, config_)) {
-        report(wire::ErrorCode::bad_config, expected, f.seq, 0);
+        report(wire::ErrorCode::bad_config, expected, f.seq,
+               static_cast<std::uint32_t>(wire::config_payload_error(f.payload, f.size)));
         return LinkEvent::none;
       }
       return LinkEvent::config;
     }
+    if (f.type == wire::MsgType::command && wire::decode_payload(f, command_)) return LinkEvent::command;
     if (f.type == wire::MsgType::sensor && wire::decode_payload(f, sensor_)) return LinkEvent::sensor;
     report(wire::ErrorCode::unexpected_type, expected, f.seq, static_cast<std::uint32_t>(f.type));
     return LinkEvent::none;
@@ -84,6 +89,7 @@ class HostLink {
   bool fault_ = false;
   core::Config config_{};
   wire::SensorFrame sensor_{};
+  wire::OperatorCommand command_{};
   std::array<std::uint8_t, wire::kMaxEncoded> buf_{};
 };
 
