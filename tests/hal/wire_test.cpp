@@ -279,7 +279,7 @@ TEST(Wire, EverySingleBitFlipIsRejected) {
 
 TEST(Wire, EachErrorKindIsCounted) {
   w::FrameDecoder dec;
-  EXPECT_EQ(feed(dec, frame_of(sample_sensor(), 1, /*version=*/2)), 0);
+  EXPECT_EQ(feed(dec, frame_of(sample_sensor(), 1, /*version=*/static_cast<std::uint8_t>(w::kWireVersion + 1))), 0);
   EXPECT_EQ(dec.errors().version, 1u);
 
   // A valid CRC over an unknown type, and over a known type with the wrong payload size.

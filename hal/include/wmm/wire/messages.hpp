@@ -10,7 +10,8 @@
 
 namespace wmm::wire {
 
-constexpr std::uint8_t kWireVersion = 1;
+// 2: Command message, Status with seam_errors and uart_overruns (32 bytes). 1: first release.
+constexpr std::uint8_t kWireVersion = 2;
 
 enum class MsgType : std::uint8_t {
   hello = 1,     // firmware → host: build id, "ready" (configured = 0) or "configured" (= 1)
