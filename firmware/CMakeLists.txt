@@ -52,6 +52,10 @@ add_custom_target(wmm_build_rev
   COMMENT "Build id: git revision"
   VERBATIM)
 
+# No function of the images may use more than this many bytes of stack (-Wstack-usage, an
+# error under wmm_strict); the largest today is the board's main at 560.
+set(WMM_FRAME_BOUND 1024)
+
 # wmm_firmware_image(name sources...) - an image with size report (flash, static RAM, stack).
 function(wmm_firmware_image name)
   add_executable(${name} ${ARGN})
@@ -59,7 +63,7 @@ function(wmm_firmware_image name)
   target_compile_definitions(${name} PRIVATE "WMM_IMAGE_NAME=\"${name}\"")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
   add_dependencies(${name} wmm_build_rev)
-  target_compile_options(${name} PRIVATE -fstack-usage -fcallgraph-info=su)
+  target_compile_options(${name} PRIVATE -fstack-usage -fcallgraph-info=su -Wstack-usage=${WMM_FRAME_BOUND})
   wmm_strict(${name})
   wmm_arm_image(${name})
   add_custom_command(TARGET ${name} POST_BUILD
@@ -70,13 +74,13 @@ function(wmm_firmware_image name)
       --su-dir ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/wmm_semihost.dir
       --su-dir ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/wmm_rt.dir
       --su-dir ${CMAKE_BINARY_DIR}/control_core/CMakeFiles/wmm_core.dir
-      --out $<TARGET_FILE_DIR:${name}>/${name}.sizes.txt
+      --out $<TARGET_FILE_DIR:${name}>/${name}.sizes.txt --max-stack 8192  # _min_stack_size of the linker script
     VERBATIM)
 endfunction()
 
 # Stack figures need the call graph of everything the images run.
 foreach(t wmm_fw wmm_core wmm_rt wmm_semihost)
-  target_compile_options(${t} PRIVATE -fstack-usage -fcallgraph-info=su)
+  target_compile_options(${t} PRIVATE -fstack-usage -fcallgraph-info=su -Wstack-usage=${WMM_FRAME_BOUND})
 endforeach()
 
 wmm_firmware_image(wmm_qemu qemu/main.cpp)

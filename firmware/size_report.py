@@ -68,6 +68,8 @@ def main():
     ap.add_argument("--nm", required=True)
     ap.add_argument("--su-dir", action="append", required=True)
     ap.add_argument("--out", required=True)
+    ap.add_argument("--max-stack", type=int, default=0,
+                    help="fail (exit 1) if the worst stack exceeds this many bytes (the linker script's reserve)")
     a = ap.parse_args()
 
     sec = sections(a.size, a.elf)
@@ -99,6 +101,10 @@ def main():
     with open(a.out, "w", encoding="utf-8") as f:
         f.write(text)
     sys.stdout.write(text)
+    total = main_worst + isr_worst + 104
+    if a.max_stack and total > a.max_stack:
+        sys.stderr.write(f"size_report: {a.elf}: worst stack {total} bytes exceeds the reserve of {a.max_stack} bytes\n")
+        sys.exit(1)
 
 
 if __name__ == "__main__":

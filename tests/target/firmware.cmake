@@ -71,3 +71,12 @@ add_test(NAME firmware.qemu_link_timeout
           ${_scenarios}/paper-straight.json ${CMAKE_CURRENT_BINARY_DIR}/link_timeout)
 set_tests_properties(firmware.qemu_link_timeout PROPERTIES TIMEOUT 60 LABELS qemu
   PASS_REGULAR_EXPRESSION "link timeout: fault \\(cause link\\)")
+
+# Neither firmware image pulls in heap, exception or RTTI machinery, or soft-float helpers
+# (the core's symbol check, on the linked images; the board's inner wheel loop may use the FPU).
+foreach(image wmm_board wmm_qemu)
+  add_test(NAME firmware.symbols.${image}
+    COMMAND bash ${CMAKE_SOURCE_DIR}/tests/target/fixed_symbols.sh --allow-vfp ${CMAKE_NM} ${CMAKE_OBJDUMP}
+            $<TARGET_FILE:${image}>)
+  set_tests_properties(firmware.symbols.${image} PROPERTIES TIMEOUT 60)
+endforeach()

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Checks that an ARM static library (the core) uses no floating point, heap, exceptions or
 # RTTI: no reference to, or definition of, a forbidden runtime symbol, and no VFP instruction.
-# Usage: fixed_symbols.sh NM OBJDUMP LIBRARY
+# Usage: fixed_symbols.sh [--allow-vfp] NM OBJDUMP LIBRARY|IMAGE
 #        fixed_symbols.sh --expect-reject 'PATTERN|...' NM OBJDUMP LIBRARY
+# --allow-vfp: for firmware images on the M4F, whose inner wheel loop may use the FPU; the core
+# library is always checked without it.
 # Exit: 0 clean, 1 forbidden symbols or instructions found (listed), 2 usage or tool error.
 # --expect-reject proves the check can fail: it exits 0 only if the plain check on LIBRARY
 # exits 1 and its report names every PATTERN.
@@ -24,8 +26,13 @@ if [[ $# -eq 5 && $1 == --expect-reject ]]; then
   echo "fixed_symbols: bad library rejected as expected (${kinds})"
   exit 0
 fi
+allow_vfp=0
+if [[ $# -ge 1 && $1 == --allow-vfp ]]; then
+  allow_vfp=1
+  shift
+fi
 if [[ $# -ne 3 ]]; then
-  echo "usage: $0 [--expect-reject 'PATTERN|...'] NM OBJDUMP LIBRARY" >&2
+  echo "usage: $0 [--allow-vfp | --expect-reject 'PATTERN|...'] NM OBJDUMP LIBRARY" >&2
   exit 2
 fi
 nm_tool=$1 objdump_tool=$2 lib=$3
@@ -53,7 +60,10 @@ if ! disassembly=$("$objdump_tool" -d "$lib" 2>&1); then
   exit 2
 fi
 # Every VFP/FPU instruction of ARMv7-M starts with "v" (vadd, vmov, vcvt, vldr, vpush, ...).
-vfp=$(grep -E $'^ +[0-9a-f]+:\t[0-9a-f ]+\t+v[a-z]' <<<"$disassembly" | head -20)
+vfp=""
+if [[ $allow_vfp -eq 0 ]]; then
+  vfp=$(grep -E $'^ +[0-9a-f]+:\t[0-9a-f ]+\t+v[a-z]' <<<"$disassembly" | head -20)
+fi
 
 status=0
 if [[ -n "$found" ]]; then
@@ -68,6 +78,8 @@ if [[ -n "$vfp" ]]; then
   status=1
 fi
 if [[ $status -eq 0 ]]; then
-  echo "fixed_symbols: clean (no float/double helpers, heap, new/delete, C++ ABI, unwinder, VFP)"
+  what="no float/double helpers, heap, new/delete, C++ ABI, unwinder"
+  [[ $allow_vfp -eq 1 ]] && echo "fixed_symbols: clean ($what; VFP instructions allowed)" ||
+    echo "fixed_symbols: clean ($what, VFP)"
 fi
 exit $status
