@@ -1,0 +1,277 @@
+// Instructions per control tick on the Cortex-M over a recorded input sequence (docs/core.md
+// "Replay file", read through semihosting), for the wheel laws paper and pe, counted by TIM2
+// under QEMU -icount shift=0 (one count per instruction). One source, three variants
+// (WMM_BENCH_VARIANT): 0 the fixed-point core (wmm::core::Controller), 1 the float law of
+// bench/float_law.hpp in double, 2 the same in float. Only step() is timed; reading and
+// converting the inputs and printing the outputs happen outside the measurement.
+//
+// Output: per tick "o K w0 .. w6" (θ̇1 θ̇2 θ̇3 v_Pd ω_Pd ω_rw ω_lw; the fixed variant prints raw
+// words in decimal, the float ones the IEEE bits in hex), then per law
+// "count VARIANT LAW min A median B max C ticks N", read by tools/bench.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+
+#include "float_law.hpp"
+#include "semihosting.hpp"
+#include "wmm/core/controller.hpp"
+#include "wmm/core/record.hpp"
+
+#ifndef WMM_BENCH_VARIANT
+#error "WMM_BENCH_VARIANT must be 0 (fixed), 1 (double) or 2 (float)"
+#endif
+
+namespace {
+
+using namespace wmm::core;
+
+volatile std::uint32_t& reg(std::uint32_t offset) {
+  return *reinterpret_cast<volatile std::uint32_t*>(0x40000000u + offset);
+}
+void timer_start() {
+  reg(0x00) = 0;            // CR1: stop
+  reg(0x28) = 0;            // PSC: count every clock
+  reg(0x2C) = 0xFFFFFFFFu;  // ARR: full 32-bit range
+  reg(0x14) = 1;            // EGR.UG
+  reg(0x24) = 0;            // CNT
+  reg(0x00) = 1;            // CR1.CEN
+}
+inline std::uint32_t now() { return reg(0x24); }
+
+// Buffered output through semihosting.
+class Out {
+ public:
+  void text(const char* s) {
+    while (*s != '\0') put(*s++);
+  }
+  void number(std::int64_t v) {
+    char tmp[21];
+    int n = 0;
+    std::uint64_t u = v < 0 ? ~static_cast<std::uint64_t>(v) + 1u : static_cast<std::uint64_t>(v);
+    do {
+      tmp[n++] = static_cast<char>('0' + static_cast<int>(u % 10u));
+      u /= 10u;
+    } while (u != 0u);
+    if (v < 0) put('-');
+    while (n > 0) put(tmp[--n]);
+  }
+  void hex(std::uint64_t v, int digits) {
+    for (int i = digits - 1; i >= 0; --i) put("0123456789abcdef"[(v >> (4 * i)) & 0xFu]);
+  }
+  void put(char c) {
+    if (len_ == sizeof(buf_)) flush();
+    buf_[len_++] = c;
+  }
+  void flush() {
+    wmm::rt::semihost_write(buf_, len_);
+    len_ = 0;
+  }
+
+ private:
+  char buf_[4096];
+  std::size_t len_ = 0;
+};
+Out g_out;
+
+int g_fd = -1;
+bool read_words(std::int32_t* words, std::size_t count) {
+  unsigned char bytes[4 * 32];
+  while (count > 0) {
+    const std::size_t n = count < 32 ? count : 32;
+    if (wmm::rt::semihost_read(g_fd, bytes, 4 * n) != 0) return false;
+    for (std::size_t i = 0; i < n; ++i) words[i] = record::word_at(bytes + 4 * i);
+    words += n;
+    count -= n;
+  }
+  return true;
+}
+
+constexpr std::uint32_t kMaxTicks = 8192;
+std::uint32_t g_counts[kMaxTicks];
+
+void sort(std::uint32_t* v, std::uint32_t n) {
+  for (std::uint32_t i = 1; i < n; ++i) {
+    const std::uint32_t x = v[i];
+    std::uint32_t j = i;
+    while (j > 0 && v[j - 1] > x) {
+      v[j] = v[j - 1];
+      --j;
+    }
+    v[j] = x;
+  }
+}
+
+#if WMM_BENCH_VARIANT != 0
+#if WMM_BENCH_VARIANT == 1
+using Real = double;
+constexpr const char* kVariant = "double";
+#else
+using Real = float;
+constexpr const char* kVariant = "float";
+#endif
+using wmm::bench::FloatConfig;
+using wmm::bench::FloatController;
+using wmm::bench::FloatInputs;
+
+template <class X>
+Real val(X x) {
+  double s = 1.0;
+  for (int i = 0; i < X::kFrac; ++i) s *= 0.5;
+  return static_cast<Real>(static_cast<double>(x.raw()) * s);  // exact in double, then rounded once
+}
+
+FloatConfig<Real> float_config(const Config& c, WheelLaw law) {
+  FloatConfig<Real> f;
+  f.period = val(c.period);
+  f.k1 = val(c.k14[0]);
+  f.k2 = val(c.k14[1]);
+  f.k3 = val(c.k14[2]);
+  f.k4 = val(c.k14[3]);
+  f.k5 = val(c.k5);
+  f.k6 = val(c.k6);
+  for (std::size_t i = 0; i < 3; ++i) f.gamma[i] = val(c.gamma[i]);
+  f.gamma_p = {val(c.gamma_p[0]), val(c.gamma_p[1])};
+  f.law = static_cast<wmm::bench::Law>(static_cast<int>(law));
+  f.tau = val(c.pe.tau);
+  f.v_n = val(c.pe.v_n);
+  f.lambda = val(c.pe.lambda);
+  f.lo = val(c.pe.lo);
+  f.hi = val(c.pe.hi);
+  for (std::size_t i = 0; i < 3; ++i) f.L0[i] = val(c.initial.links[i]);
+  f.a1_0 = val(c.initial.a1);
+  f.a2_0 = val(c.initial.a2);
+  return f;
+}
+
+FloatInputs<Real> float_inputs(const Inputs& in) {
+  FloatInputs<Real> f;
+  for (std::size_t i = 0; i < 3; ++i) f.theta[i] = val(in.theta[i]);
+  f.e1 = val(in.e1);
+  f.e2 = val(in.e2);
+  f.e3 = val(in.e3);
+  f.v_R = val(in.v_R);
+  f.omega_R = val(in.omega_R);
+  return f;
+}
+
+void print_real(Real r) {
+  if constexpr (sizeof(Real) == 8) {
+    std::uint64_t b = 0;
+    std::memcpy(&b, &r, 8);
+    g_out.hex(b, 16);
+  } else {
+    std::uint32_t b = 0;
+    std::memcpy(&b, &r, 4);
+    g_out.hex(b, 8);
+  }
+}
+#else
+constexpr const char* kVariant = "fixed";
+#endif
+
+int run(WheelLaw law, const char* law_name) {
+  g_fd = wmm::rt::semihost_open(WMM_BENCH_INPUTS, 1);
+  if (g_fd < 0) {
+    wmm::rt::semihost_puts("tick_bench: cannot open " WMM_BENCH_INPUTS "\n");
+    return 2;
+  }
+  record::HeaderWords header{};
+  std::uint32_t ticks = 0;
+  record::ConfigWords cw{};
+  Config config;
+  if (!read_words(header.data(), header.size()) || !record::valid_header(header, ticks) ||
+      !read_words(cw.data(), cw.size()) || !record::decode(cw, config) || ticks > kMaxTicks) {
+    wmm::rt::semihost_puts("tick_bench: bad replay file\n");
+    return 3;
+  }
+  config.wheel_law = law;
+#if WMM_BENCH_VARIANT == 0
+  Controller ctl(config);
+  std::uint32_t saturations = 0;
+#else
+  FloatController<Real> ctl(float_config(config, law));
+#endif
+  for (std::uint32_t k = 0; k < ticks; ++k) {
+    record::InputWords iw{};
+    if (!read_words(iw.data(), iw.size())) {
+      wmm::rt::semihost_puts("tick_bench: file ends early\n");
+      return 3;
+    }
+#if WMM_BENCH_VARIANT == 0
+    const Inputs in = record::decode(iw);
+    const std::uint32_t t0 = now();
+    const Outputs o = ctl.step(in);
+    const std::uint32_t t1 = now();
+    saturations += o.saturations;
+    const std::int32_t w[7] = {o.theta_dot[0].raw(), o.theta_dot[1].raw(), o.theta_dot[2].raw(), o.v_P.raw(),
+                               o.omega_P.raw(),      o.omega_rw.raw(),     o.omega_lw.raw()};
+    g_out.text("o ");
+    g_out.number(k);
+    for (const std::int32_t x : w) {
+      g_out.put(' ');
+      g_out.number(x);
+    }
+#else
+    const FloatInputs<Real> in = float_inputs(record::decode(iw));
+    const std::uint32_t t0 = now();
+    const auto o = ctl.step(in);
+    const std::uint32_t t1 = now();
+    const Real w[7] = {o.theta_dot[0], o.theta_dot[1], o.theta_dot[2], o.v_P, o.omega_P, o.omega_rw, o.omega_lw};
+    g_out.text("o ");
+    g_out.number(k);
+    for (const Real x : w) {
+      g_out.put(' ');
+      print_real(x);
+    }
+#endif
+    g_out.put('\n');
+    g_counts[k] = t1 - t0;
+  }
+  wmm::rt::semihost_close(g_fd);
+  sort(g_counts, ticks);
+  g_out.text("count ");
+  g_out.text(kVariant);
+  g_out.put(' ');
+  g_out.text(law_name);
+  g_out.text(" min ");
+  g_out.number(g_counts[0]);
+  g_out.text(" median ");
+  g_out.number(g_counts[ticks / 2]);
+  g_out.text(" max ");
+  g_out.number(g_counts[ticks - 1]);
+  g_out.text(" ticks ");
+  g_out.number(ticks);
+#if WMM_BENCH_VARIANT == 0
+  g_out.text(" saturations ");
+  g_out.number(saturations);
+#endif
+  g_out.put('\n');
+  g_out.flush();
+  return 0;
+}
+
+}  // namespace
+
+int main() {
+  timer_start();
+  const std::uint32_t a = now();
+  const std::uint32_t b = now();
+  g_out.text("tick_bench ");
+  g_out.text(kVariant);
+#if defined(__ARM_FP)
+  g_out.text(" cortex-m4");
+#else
+  g_out.text(" cortex-m3");
+#endif
+  g_out.text(" empty ");
+  g_out.number(b - a);
+  g_out.put('\n');
+  if (const int rc = run(WheelLaw::paper, "paper"); rc != 0) return rc;
+  if (const int rc = run(WheelLaw::pe, "pe"); rc != 0) return rc;
+  g_out.text("stack ");
+  g_out.number(wmm_rt_stack_used());
+  g_out.text("\nend\n");
+  g_out.flush();
+  return 0;
+}
