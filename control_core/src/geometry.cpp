@@ -1,4 +1,6 @@
 // Joint trigonometry, configuration error (eqs. 30, 31) and the closed-form Ĵ⁻¹ (eq. 13).
+#include <cstdint>
+
 #include "wide_sum.hpp"
 #include "wmm/core/laws.hpp"
 
@@ -12,18 +14,32 @@ constexpr Angle kHalfPi = Angle::from(1.5707963267948966);
 constexpr Trig kSinQuarterPi = Trig::from(0.70710678118654752);  // sin(π/4) = sin(3π/4)
 }  // namespace
 
+namespace {
+// sin/cos of a + b from those of a and b (angle addition): the Q60 sums of two Q30·Q30 products
+// are exact (|sum| ≤ 2^61) and rounded once to Q30 (half up). 4 multiplies instead of a sincos.
+SinCos angle_sum(const SinCos& a, const SinCos& b) {
+  const std::int64_t as = a.sin.raw(), ac = a.cos.raw(), bs = b.sin.raw(), bc = b.cos.raw();
+  constexpr std::int64_t kHalf = std::int64_t{1} << 29;
+  const std::int64_t s = as * bc + ac * bs;
+  const std::int64_t c = ac * bc - as * bs;
+  return {Trig::from_raw(static_cast<std::int32_t>((s + kHalf) >> 30)),
+          Trig::from_raw(static_cast<std::int32_t>((c + kHalf) >> 30))};
+}
+}  // namespace
+
 JointTrig joint_trig(const std::array<Angle, 3>& theta) {
   JointTrig t;
   t.t1 = fx::sincos(theta[0]);
   t.t2 = fx::sincos(theta[1]);
   t.t3 = fx::sincos(theta[2]);
-  t.t12 = fx::sincos(theta[0] + theta[1]);  // the exact Wide sum, reduced inside sincos
-  t.t23 = fx::sincos(theta[1] + theta[2]);
+  // The recurring sums share these three evaluations (each error ≤ 7e-10; a sum adds ≤ 0.5 lsb).
+  t.t12 = angle_sum(t.t1, t.t2);
+  t.t23 = angle_sum(t.t2, t.t3);
+  t.t123 = angle_sum(t.t12, t.t3);
   t.e6_angle = fx::wrap_angle(theta[0] + theta[1] + theta[2] - kHalfPi);
-  t.e6 = fx::sincos(t.e6_angle);
-  // θ1+θ2+θ3 = e6 + π/2 (mod 2π): one sincos serves both.
-  t.t123.sin = t.e6.cos;
-  t.t123.cos = negated(t.e6.sin);
+  // e6 = θ1+θ2+θ3 − π/2 (mod 2π): sin e6 = −c123, cos e6 = s123.
+  t.e6.sin = negated(t.t123.cos);
+  t.e6.cos = t.t123.sin;
   return t;
 }
 
