@@ -56,9 +56,12 @@ fx::Wide<30> shifted(fx::Wide<56> w, int shift, Saturation& sat) {
   return fx::Wide<30>::from_raw(static_cast<std::int64_t>(static_cast<std::uint64_t>(raw) << -shift));
 }
 
-// One filter step a ← (1−α)·a + α·b, rounded once.
-PeRate filtered(PeRate a, PeRate b, FilterGain alpha, FilterGain one_minus_alpha, Saturation& sat) {
-  return fx::narrow<PeRate>(a * one_minus_alpha + b * alpha, sat);
+// One filter step a ← (1−α)·a + α·b, rounded once (half up, as narrow). With α ≥ 0 and
+// (1−α) + α = 2^31 exactly (configure) the result lies between a and b: it cannot leave the
+// format, so the sum is formed and rounded in plain int64 (|sum| ≤ 2^62), no saturation path.
+PeRate filtered(PeRate a, PeRate b, FilterGain alpha, FilterGain one_minus_alpha) {
+  const std::int64_t sum = std::int64_t{a.raw()} * one_minus_alpha.raw() + std::int64_t{b.raw()} * alpha.raw();
+  return PeRate::from_raw(static_cast<std::int32_t>((sum + (std::int64_t{1} << 30)) >> 31));
 }
 
 }  // namespace
@@ -125,11 +128,12 @@ std::array<PeRate, 3> PeIdentifier::measured_regression(const Inputs& in, Satura
   const auto model = [&](std::size_t row) {
     return prev_W_[row][0] * prev_theta_.rho + prev_W_[row][1] * prev_theta_.kappa;  // Q57
   };
+  // W's entry (3, 1) is zero by construction (pe_regressor): row 3 has the κ column only.
   // Rows 1, 2 at Q57 (±64 m/s): SeamError·InvPeriod is Q53, Gain·SeamError Q57.
   const fx::Wide<57> z1 = up<57>(d1 * inv_period_) + k_[0] * prev_e1_ + model(0);
   const fx::Wide<57> z2 = up<57>(d2 * inv_period_) + k_[1] * prev_e2_ + model(1);
   // Row 3 at Q57 (±64 rad/s): Angle·InvPeriod is Q48, Gain·Angle Q52.
-  const fx::Wide<57> z3 = up<57>(d3 * inv_period_) + up<57>(k_[2] * prev_e3_) + model(2);
+  const fx::Wide<57> z3 = up<57>(d3 * inv_period_) + up<57>(k_[2] * prev_e3_) + prev_W_[2][1] * prev_theta_.kappa;
   return {fx::narrow<PeRate>(z1, sat), fx::narrow<PeRate>(z2, sat), fx::narrow<PeRate>(z3, sat)};
 }
 
@@ -146,8 +150,13 @@ bool PeIdentifier::project(PeParam& p) const {
 }
 
 void PeIdentifier::set_estimates(Saturation& sat) {
-  inv_rho_ = fx::reciprocal<PeInvParam>(theta_.rho, sat);
-  inv_kappa_ = fx::reciprocal<PeInvParam>(theta_.kappa, sat);
+  // 1/ρ̂ and 1/κ̂ from one reciprocal: 1/(ρ̂κ̂) times κ̂ and ρ̂. With θ̂ in [1/hi, 1/lo] and
+  // 1/4 < lo < 1 < hi < 4 (validation), ρ̂κ̂ < 16 and 1/(ρ̂κ̂) < 16: both fit Q27 (±16).
+  using Product = fx::Fixed<27, u::One>;  // ±16, 7.5e-9
+  const Product p = fx::narrow<Product>(theta_.rho * theta_.kappa, sat);
+  const Product inv_p = fx::reciprocal<Product>(p, sat);
+  inv_rho_ = fx::narrow<PeInvParam>(theta_.kappa * inv_p, sat);
+  inv_kappa_ = fx::narrow<PeInvParam>(theta_.rho * inv_p, sat);
   wheel_.a1 = fx::narrow<InvLength>(initial_.a1 * inv_rho_, sat);
   wheel_.a2 = fx::narrow<Ratio>(initial_.a2 * inv_kappa_, sat);
 }
@@ -166,25 +175,28 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
       filter_started_ = true;
     } else {
       for (std::size_t i = 0; i < 3; ++i) {
-        z_f_[i] = filtered(z_f_[i], z[i], alpha_, one_minus_alpha_, sat);
+        z_f_[i] = filtered(z_f_[i], z[i], alpha_, one_minus_alpha_);
         for (std::size_t j = 0; j < 2; ++j) {
-          W_f_[i][j] = filtered(W_f_[i][j], prev_W_[i][j], alpha_, one_minus_alpha_, sat);
+          if (i == 2 && j == 0) continue;  // W(3, 1) = 0, so W_f(3, 1) stays 0
+          W_f_[i][j] = filtered(W_f_[i][j], prev_W_[i][j], alpha_, one_minus_alpha_);
         }
       }
     }
     // ε = z_f − W_f·θ̂_k; S = diag(1, 1, D̂²) is applied by scaling row 3 with D̂ (Q57, ±64).
     std::array<PeRate, 3> eps{};
-    for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t i = 0; i < 2; ++i) {
       eps[i] = fx::narrow<PeRate>(up<57>(z_f_[i]) - W_f_[i][0] * theta_now.rho - W_f_[i][1] * theta_now.kappa, sat);
     }
+    eps[2] = fx::narrow<PeRate>(up<57>(z_f_[2]) - W_f_[2][1] * theta_now.kappa, sat);  // W_f(3, 1) = 0
     Regressor ws = W_f_;
-    for (std::size_t j = 0; j < 2; ++j) ws[2][j] = fx::narrow<PeRate>(conf.D_hat * W_f_[2][j], sat);
+    ws[2][1] = fx::narrow<PeRate>(conf.D_hat * W_f_[2][1], sat);
     eps[2] = fx::narrow<PeRate>(conf.D_hat * eps[2], sat);
     // m² = v_n² + Σ S_ii·|row i of W_f|² and g = W_fᵀ·S·ε, both exact at Q56 (±128).
     fx::Wide<56> m2 = v_n_squared_;
     std::array<fx::Wide<56>, 2> g{};
     for (std::size_t i = 0; i < 3; ++i) {
       for (std::size_t j = 0; j < 2; ++j) {
+        if (i == 2 && j == 0) continue;  // zero
         m2 = m2 + ws[i][j] * ws[i][j];
         g[j] = g[j] + ws[i][j] * eps[i];
       }
