@@ -167,7 +167,8 @@ constexpr Wide<Fa + Fb> operator*(Fixed<Fa, Ua> a, Fixed<Fb, Ub> b) {
 template <class R, int F>
 [[nodiscard]] constexpr R narrow(Wide<F> w, Saturation& sat) {
   const Wide<R::kFrac> a = w.template align<R::kFrac>();
-  if (a.overflow() || a.raw() > INT32_MAX || a.raw() < INT32_MIN) {
+  // In range iff the int64 is the sign extension of its low word (one compare on 32-bit cores).
+  if (a.overflow() || static_cast<std::int64_t>(static_cast<std::int32_t>(a.raw())) != a.raw()) {
     sat.note();
     return (a.raw() < 0) ? R::min() : R::max();
   }
