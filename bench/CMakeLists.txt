@@ -32,5 +32,9 @@ else()
     target_include_directories(${image} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(${image} PRIVATE wmm_core wmm_semihost m)
     wmm_arm_image(${image})
+    # Runs to the end (both laws over the whole recording); the figures are tools/bench's.
+    wmm_add_qemu_test(NAME bench.tick_${name} IMAGE ${image} TIMEOUT 300)
+    set_tests_properties(bench.tick_${name} PROPERTIES LABELS "qemu;bench"
+      PASS_REGULAR_EXPRESSION "count ${name} pe min [0-9]+ median [0-9]+ max [0-9]+ ticks 6001")
   endwhile()
 endif()
