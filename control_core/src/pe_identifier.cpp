@@ -208,7 +208,9 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
     const StepGain gain = fx::narrow<StepGain>(step_gain_ * inv_mantissa, sat);
     std::array<PeParam, 2> next{};
     for (std::size_t j = 0; j < 2; ++j) {
-      const NormalisedGradient ratio = fx::narrow<NormalisedGradient>(shifted(g[j], n.shift, sat), sat);
+      // g_j·2^-shift read at Q30 and then rounded to Q24, done as one shift by shift + 6 (one rounding).
+      const fx::Wide<30> scaled = shifted(g[j], n.shift + 6, sat);
+      const NormalisedGradient ratio = fx::narrow<NormalisedGradient>(fx::Wide<24>::from_raw(scaled.raw()), sat);
       theta_acc_[j] = theta_acc_[j] + ratio * gain;  // Q55 (±256)
       next[j] = fx::narrow<PeParam>(theta_acc_[j], sat);
       if (project(next[j])) {
