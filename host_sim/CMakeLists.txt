@@ -2,6 +2,7 @@
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
 
 # The fixed backend (SIL) needs the core's control tick; until control_core defines
 # Controller::step it stays out of the build and wmm-sim offers the double reference only.
@@ -19,9 +20,10 @@ message(STATUS "wmm-sim: fixed backend ${WMM_SIM_FIXED}")
 
 add_library(wmm_sim STATIC
   src/scenario.cpp src/seam.cpp src/plant.cpp src/double_controller.cpp src/runner.cpp
-  src/backends.cpp src/cli_hooks.cpp src/core_config.cpp)
+  src/backends.cpp src/cli_hooks.cpp src/core_config.cpp src/models.cpp)
 target_include_directories(wmm_sim PUBLIC include)
-target_link_libraries(wmm_sim PUBLIC wmm_core Eigen3::Eigen nlohmann_json::nlohmann_json CLI11::CLI11)
+# wmm_fw: the firmware's inner wheel PI (header code) drives the wheel motor model.
+target_link_libraries(wmm_sim PUBLIC wmm_core wmm_fw Eigen3::Eigen nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
 if(WMM_SIM_FIXED)
   target_sources(wmm_sim PRIVATE src/fixed_backend.cpp src/input_record.cpp)
   target_compile_definitions(wmm_sim PUBLIC WMM_SIM_HAVE_FIXED=1)

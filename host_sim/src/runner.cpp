@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "wmm/core/interface.hpp"
+#include "wmm/sim/models.hpp"
 #include "wmm/sim/plant.hpp"
 #include "wmm/sim/seam.hpp"
 
@@ -44,7 +45,12 @@ std::string flag_name(unsigned bit) {
 
 Summary run(const Scenario& sc, ControllerBackend& backend, const RunOptions& options) {
   const Seam seam = seam_of(sc);
-  Plant plant(sc.plant, initial_state(sc), options.substeps);
+  // wmm-scenario/2 models, when any is on; otherwise the ideal plant exactly as before.
+  const bool ideal = sc.models.ideal();
+  if (options.substeps < 1) throw std::invalid_argument("plant sub-steps must be >= 1");
+  Plant plant(sc.plant, initial_state(sc), ideal ? options.substeps : PlantModels::plant_substeps());
+  std::optional<PlantModels> models;
+  if (!ideal) models.emplace(sc, plant.state(), options.substeps);
   const std::uint32_t N = sc.ticks();
 
   Summary sum;
@@ -68,10 +74,12 @@ Summary run(const Scenario& sc, ControllerBackend& backend, const RunOptions& op
 
     TickInput in;
     in.tick = k;
-    in.theta = st.theta;
-    in.e1 = err.e1;
-    in.e2 = err.e2;
-    in.e3 = err.e3;
+    // The controller gets measurements (models) while the trace keeps the true values.
+    const SeamError seen = models ? models->seam_reading(err) : err;
+    in.theta = models ? models->joint_feedback(st.theta) : st.theta;
+    in.e1 = seen.e1;
+    in.e2 = seen.e2;
+    in.e3 = seen.e3;
     in.v_R = ref.v;
     in.omega_R = ref.omega;
     const TickOutput out = backend.step(in);
@@ -123,7 +131,14 @@ Summary run(const Scenario& sc, ControllerBackend& backend, const RunOptions& op
     sum.r_hat = out.r_hat;
     sum.b_hat = out.b_hat;
 
-    if (k < N) plant.advance({out.theta_dot, out.omega_rw, out.omega_lw}, sc.period);
+    if (k < N) {
+      const ActuatorCommand cmd{out.theta_dot, out.omega_rw, out.omega_lw};
+      if (models) {
+        models->advance(plant, cmd, t, sc.period);
+      } else {
+        plant.advance(cmd, sc.period);
+      }
+    }
     if (options.on_progress && (k % progress_every == 0 || k == N)) options.on_progress(k, N);
   }
   sum.settling_time = settled_since;

@@ -1,4 +1,4 @@
-// Strict loader for wmm-scenario/1: the first problem found stops the load with a message
+// Strict loader for wmm-scenario/1 and /2: the first problem found stops the load with a message
 // naming the file and the JSON pointer of the offending key.
 #include "wmm/sim/scenario.hpp"
 
@@ -75,6 +75,15 @@ class Node {
     return v;
   }
 
+  // A whole number in [0, max] (JSON integer; 3.0 is accepted, 3.5 is not).
+  [[nodiscard]] std::uint64_t whole(double max) const {
+    const double v = number();
+    if (!(v >= 0) || v != std::floor(v)) fail("must be a whole number >= 0 (is " + fmt(v) + ")");
+    if (v > max) fail("must be <= " + fmt(max) + " (is " + fmt(v) + ")");
+    if (j_.is_number_unsigned()) return j_.get<std::uint64_t>();
+    return static_cast<std::uint64_t>(v);
+  }
+
   // An array of exactly n elements.
   [[nodiscard]] std::size_t array(std::size_t n) const {
     if (!j_.is_array()) fail("must be an array");
@@ -149,6 +158,76 @@ PeParams pe_params(const Node& n) {
   return p;
 }
 
+// The `models` block of wmm-scenario/2; every key optional, defaults ideal (scenario.hpp).
+Models models(const Node& n) {
+  n.expect_object({"wheels", "servos", "seam_sensor", "slip"});
+  Models m;
+  if (n.has("wheels")) {
+    const Node w = n.at("wheels");
+    w.expect_object({"time_constant_s", "max_speed_rad_s", "encoder_counts_per_rev", "inner_period_s"});
+    if (w.has("time_constant_s")) m.wheels.time_constant = w.at("time_constant_s").non_negative();
+    if (w.has("max_speed_rad_s")) m.wheels.max_speed = w.at("max_speed_rad_s").positive();
+    if (w.has("encoder_counts_per_rev")) {
+      const Node c = w.at("encoder_counts_per_rev");
+      m.wheels.counts_per_rev = static_cast<std::uint32_t>(c.whole(1e7));
+      if (m.wheels.counts_per_rev == 0) c.fail("must be >= 1");
+    }
+    if (w.has("inner_period_s")) {
+      const Node p = w.at("inner_period_s");
+      m.wheels.inner_period = p.positive();
+      if (m.wheels.inner_period > 0.1) p.fail("must be <= 0.1 s (is " + fmt(m.wheels.inner_period) + ")");
+    }
+  }
+  if (n.has("servos")) {
+    const Node sv = n.at("servos");
+    sv.expect_object({"time_constant_s", "max_rate_deg_s", "position_limits_deg", "resolution_deg"});
+    if (sv.has("time_constant_s")) m.servos.time_constant = sv.at("time_constant_s").non_negative();
+    if (sv.has("max_rate_deg_s")) m.servos.max_rate = sv.at("max_rate_deg_s").positive() * kDeg;
+    if (sv.has("position_limits_deg")) {
+      const Node lim = sv.at("position_limits_deg");
+      (void)lim.array(3);
+      for (std::size_t i = 0; i < 3; ++i) {
+        const Node one = lim.at(i);
+        const auto lohi = one.numbers<2>(any_number);
+        if (!(lohi[0] < lohi[1])) one.fail("lower limit must be below the upper limit");
+        m.servos.limits[i] = {lohi[0] * kDeg, lohi[1] * kDeg};
+      }
+    }
+    if (sv.has("resolution_deg")) m.servos.resolution = sv.at("resolution_deg").non_negative() * kDeg;
+  }
+  if (n.has("seam_sensor")) {
+    const Node ss = n.at("seam_sensor");
+    ss.expect_object({"resolution_m", "noise_m", "heading_resolution_deg", "heading_noise_deg", "latency_ticks",
+                      "dropout_probability", "seed"});
+    auto& o = m.seam_sensor;
+    if (ss.has("resolution_m")) o.resolution = ss.at("resolution_m").non_negative();
+    if (ss.has("noise_m")) o.noise = ss.at("noise_m").non_negative();
+    if (ss.has("heading_resolution_deg")) o.heading_resolution = ss.at("heading_resolution_deg").non_negative() * kDeg;
+    if (ss.has("heading_noise_deg")) o.heading_noise = ss.at("heading_noise_deg").non_negative() * kDeg;
+    if (ss.has("latency_ticks")) o.latency_ticks = static_cast<std::uint32_t>(ss.at("latency_ticks").whole(1000));
+    if (ss.has("dropout_probability")) {
+      const Node d = ss.at("dropout_probability");
+      o.dropout = d.non_negative();
+      if (!(o.dropout < 1)) d.fail("must be < 1 (is " + fmt(o.dropout) + ")");
+    }
+    if (ss.has("seed")) o.seed = ss.at("seed").whole(9007199254740992.0);
+  }
+  if (n.has("slip")) {
+    const Node sl = n.at("slip");
+    sl.expect_object({"right_scale", "left_scale", "window_s"});
+    if (sl.has("right_scale")) m.slip.right = sl.at("right_scale").positive();
+    if (sl.has("left_scale")) m.slip.left = sl.at("left_scale").positive();
+    if (sl.has("window_s")) {
+      const Node w = sl.at("window_s");
+      const auto se = w.numbers<2>(non_negative);
+      if (!(se[0] < se[1])) w.fail("start must be before end");
+      m.slip.start = se[0];
+      m.slip.end = se[1];
+    }
+  }
+  return m;
+}
+
 WheelLaw wheel_law(const Node& n) {
   const std::string s = n.string();
   if (s == "paper") return WheelLaw::paper;
@@ -214,6 +293,18 @@ const char* to_string(WheelLaw law) {
   return "?";
 }
 
+bool Models::servos_on() const {
+  bool limited = false;
+  for (const auto& l : servos.limits) limited = limited || std::isfinite(l[0]) || std::isfinite(l[1]);
+  return servos.time_constant > 0 || std::isfinite(servos.max_rate) || servos.resolution > 0 || limited;
+}
+
+bool Models::sensor_on() const {
+  const SeamSensor& s = seam_sensor;
+  return s.resolution > 0 || s.noise > 0 || s.heading_resolution > 0 || s.heading_noise > 0 || s.latency_ticks > 0 ||
+         s.dropout > 0;
+}
+
 std::uint32_t Scenario::ticks() const { return static_cast<std::uint32_t>(std::llround(duration / period)); }
 
 Scenario parse_scenario(const std::string& text, const std::string& file) {
@@ -231,11 +322,23 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   Scenario sc;
   sc.file = file;
   const Node root(j, "", sc.file);
-  root.expect_object({"schema", "name", "duration_s", "control_period_s", "plant", "initial", "seam", "gains",
-                      "adaptation", "estimates"});
-
+  if (!j.is_object()) root.fail("must be an object");
   const Node schema = root.at("schema");
-  if (schema.string() != "wmm-scenario/1") schema.fail("must be \"wmm-scenario/1\" (is \"" + schema.string() + "\")");
+  const std::string version = schema.string();
+  if (version == "wmm-scenario/1") {
+    sc.schema_version = 1;
+  } else if (version == "wmm-scenario/2") {
+    sc.schema_version = 2;
+  } else {
+    schema.fail("must be \"wmm-scenario/1\" or \"wmm-scenario/2\" (is \"" + version + "\")");
+  }
+  if (sc.schema_version == 1) {
+    root.expect_object({"schema", "name", "duration_s", "control_period_s", "plant", "initial", "seam", "gains",
+                        "adaptation", "estimates"});
+  } else {
+    root.expect_object({"schema", "name", "duration_s", "control_period_s", "plant", "initial", "seam", "gains",
+                        "adaptation", "estimates", "models"});
+  }
   const Node name = root.at("name");
   sc.name = name.string();
   if (sc.name.empty()) name.fail("must not be empty");
@@ -290,6 +393,20 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   sc.estimates.links = estimates.at("link_lengths_m").numbers<3>(positive);
   sc.estimates.wheel_radius = estimates.at("wheel_radius_m").positive();
   sc.estimates.half_wheelbase = estimates.at("half_wheelbase_m").positive();
+
+  if (root.has("models")) {
+    const Node m = root.at("models");
+    sc.models = models(m);
+    if (sc.models.wheels_on()) {
+      // The inner loop must tick a whole number of times per control period.
+      const double r = sc.period / sc.models.wheels.inner_period;
+      if (std::abs(r - std::round(r)) > 1e-9 * std::max(1.0, r) || std::round(r) < 1) {
+        throw ScenarioError(sc.file + ": " + m.path() + "/wheels/inner_period_s: " +
+            "control_period_s must be a whole multiple (>= 1) of it (" + fmt(sc.period) + " / " +
+                  fmt(sc.models.wheels.inner_period) + " = " + fmt(r) + ")");
+      }
+    }
+  }
   return sc;
 }
 

@@ -26,7 +26,8 @@ const BadCase kBad[] = {
     {"unknown_root_key", "/durration_s", "60", "/durration_s: unknown key"},
     {"unknown_nested_key", "/plant/wheel_radius", "0.025", "/plant/wheel_radius: unknown key"},
     {"unknown_pe_key", "/adaptation/pe", R"({"tau": 0.5})", "/adaptation/pe/tau: unknown key"},
-    {"wrong_schema", "/schema", R"("wmm-scenario/2")", "/schema: must be \"wmm-scenario/1\""},
+    {"wrong_schema", "/schema", R"("wmm-scenario/3")", "/schema: must be \"wmm-scenario/1\" or \"wmm-scenario/2\""},
+    {"models_in_v1", "/models", R"({"slip": {"right_scale": 0.9}})", "/models: unknown key"},
     {"string_for_number", "/duration_s", R"("60")", "/duration_s: must be a number"},
     {"bool_for_number", "/plant/wheel_radius_m", "true", "/plant/wheel_radius_m: must be a number"},
     {"number_for_string", "/adaptation/wheel_law", "1", "/adaptation/wheel_law: must be a string"},
@@ -66,13 +67,51 @@ const BadCase kBad[] = {
     {"empty_name", "/name", R"("")", "/name: must not be empty"},
 };
 
+// wmm-scenario/2: every class of error in the models block (base: paper-straight-realistic).
+const BadCase kBadV2[] = {
+    {"v2_unknown_models_key", "/models/motor", "{}", "/models/motor: unknown key"},
+    {"v2_models_not_object", "/models", "[]", "/models: must be an object"},
+    {"v2_unknown_wheels_key", "/models/wheels/tau_s", "0.02", "/models/wheels/tau_s: unknown key"},
+    {"v2_negative_motor_lag", "/models/wheels/time_constant_s", "-0.02", "/models/wheels/time_constant_s: must be >= 0"},
+    {"v2_string_motor_lag", "/models/wheels/time_constant_s", R"("20ms")", "/models/wheels/time_constant_s: must be a number"},
+    {"v2_zero_max_speed", "/models/wheels/max_speed_rad_s", "0", "/models/wheels/max_speed_rad_s: must be > 0"},
+    {"v2_fractional_counts", "/models/wheels/encoder_counts_per_rev", "1000.5",
+     "/models/wheels/encoder_counts_per_rev: must be a whole number"},
+    {"v2_zero_counts", "/models/wheels/encoder_counts_per_rev", "0", "/models/wheels/encoder_counts_per_rev: must be >= 1"},
+    {"v2_inner_period_not_divisor", "/models/wheels/inner_period_s", "0.003",
+     "/models/wheels/inner_period_s: control_period_s must be a whole multiple"},
+    {"v2_inner_period_too_long", "/models/wheels/inner_period_s", "0.5", "/models/wheels/inner_period_s: must be <= 0.1 s"},
+    {"v2_unknown_servo_key", "/models/servos", R"({"lag_s": 0.1})", "/models/servos/lag_s: unknown key"},
+    {"v2_zero_servo_rate", "/models/servos", R"({"max_rate_deg_s": 0})", "/models/servos/max_rate_deg_s: must be > 0"},
+    {"v2_servo_limits_short", "/models/servos", R"({"position_limits_deg": [[0, 1], [0, 1]]})",
+     "/models/servos/position_limits_deg: must have 3 elements"},
+    {"v2_servo_limits_reversed", "/models/servos", R"({"position_limits_deg": [[0, 180], [10, -10], [0, 90]]})",
+     "/models/servos/position_limits_deg/1: lower limit must be below"},
+    {"v2_negative_servo_resolution", "/models/servos", R"({"resolution_deg": -0.1})",
+     "/models/servos/resolution_deg: must be >= 0"},
+    {"v2_unknown_sensor_key", "/models/seam_sensor/noise", "1e-5", "/models/seam_sensor/noise: unknown key"},
+    {"v2_negative_noise", "/models/seam_sensor/noise_m", "-1e-5", "/models/seam_sensor/noise_m: must be >= 0"},
+    {"v2_fractional_latency", "/models/seam_sensor/latency_ticks", "1.5",
+     "/models/seam_sensor/latency_ticks: must be a whole number"},
+    {"v2_huge_latency", "/models/seam_sensor/latency_ticks", "5000", "/models/seam_sensor/latency_ticks: must be <= 1000"},
+    {"v2_dropout_one", "/models/seam_sensor/dropout_probability", "1",
+     "/models/seam_sensor/dropout_probability: must be < 1"},
+    {"v2_negative_seed", "/models/seam_sensor/seed", "-1", "/models/seam_sensor/seed: must be a whole number"},
+    {"v2_bool_seed", "/models/seam_sensor/seed", "true", "/models/seam_sensor/seed: must be a number"},
+    {"v2_zero_slip", "/models/slip", R"({"right_scale": 0})", "/models/slip/right_scale: must be > 0"},
+    {"v2_slip_window_reversed", "/models/slip", R"({"window_s": [20, 10]})", "/models/slip/window_s: start must be before end"},
+    {"v2_slip_window_short", "/models/slip", R"({"window_s": [20]})", "/models/slip/window_s: must have 2 elements"},
+    {"v2_unknown_slip_key", "/models/slip", R"({"scale": 0.9})", "/models/slip/scale: unknown key"},
+};
+
 void PrintTo(const BadCase& c, std::ostream* os) { *os << c.label; }
 
 class BadScenario : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(BadScenario, NamesFileAndKeyAndWritesNothing) {
   const BadCase& c = GetParam();
-  json j = json::parse(test::read_text(test::scenario_path("paper-straight")));
+  const bool v2 = std::string(c.label).rfind("v2_", 0) == 0;
+  json j = json::parse(test::read_text(test::scenario_path(v2 ? "paper-straight-realistic" : "paper-straight")));
   const json::json_pointer ptr(c.pointer);
   const bool raw_literal = c.value && !json::accept(c.value);  // e.g. 1e999: spliced in as text
   if (raw_literal) {
@@ -110,6 +149,34 @@ TEST_P(BadScenario, NamesFileAndKeyAndWritesNothing) {
 
 INSTANTIATE_TEST_SUITE_P(Errors, BadScenario, ::testing::ValuesIn(kBad),
                          [](const auto& p) { return std::string(p.param.label); });
+INSTANTIATE_TEST_SUITE_P(ErrorsV2, BadScenario, ::testing::ValuesIn(kBadV2),
+                         [](const auto& p) { return std::string(p.param.label); });
+
+TEST(Scenario, V2ModelsDefaultToTheIdealPlant) {
+  json j = json::parse(test::read_text(test::scenario_path("paper-straight")));
+  j["schema"] = "wmm-scenario/2";
+  j["models"] = json::parse(R"({"wheels": {}, "servos": {}, "seam_sensor": {}, "slip": {}})");
+  const Scenario sc = parse_scenario(j.dump(), "v2.json");
+  EXPECT_EQ(sc.schema_version, 2);
+  EXPECT_TRUE(sc.models.ideal());
+  EXPECT_EQ(sc.models.wheels.counts_per_rev, 2000u);
+  EXPECT_DOUBLE_EQ(sc.models.wheels.inner_period, 0.001);
+  EXPECT_EQ(sc.models.seam_sensor.seed, 1u);
+  j.erase("models");
+  EXPECT_TRUE(parse_scenario(j.dump(), "v2.json").models.ideal());
+  EXPECT_EQ(test::repo_scenario("paper-straight").schema_version, 1);
+}
+
+TEST(Scenario, RealisticFileReadsItsModels) {
+  const Scenario sc = test::repo_scenario("paper-straight-realistic");
+  EXPECT_EQ(sc.schema_version, 2);
+  EXPECT_FALSE(sc.models.ideal());
+  EXPECT_TRUE(sc.models.wheels_on());
+  EXPECT_DOUBLE_EQ(sc.models.wheels.time_constant, 0.02);
+  EXPECT_EQ(sc.models.wheels.counts_per_rev, 1000u);
+  EXPECT_DOUBLE_EQ(sc.models.seam_sensor.noise, 1e-5);
+  EXPECT_EQ(sc.wheel_law, WheelLaw::pe);
+}
 
 TEST(Scenario, InvalidJsonAndMissingFileAreNamed) {
   EXPECT_THROW(

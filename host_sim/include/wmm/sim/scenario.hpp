@@ -1,8 +1,11 @@
 #pragma once
-// A `wmm-scenario/1` file (control-law spec section 7), loaded strictly: every key checked,
-// angles converted from degrees, defaults filled in for the optional keys.
+// A `wmm-scenario/1` or `wmm-scenario/2` file (control-law spec section 7), loaded strictly:
+// every key checked, angles converted from degrees, defaults filled in for the optional keys.
+// Version 2 adds the optional `models` block (sensor and actuator models, docs/scenarios.md);
+// every model key defaults to the ideal plant, and version 1 means exactly the ideal plant.
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -38,8 +41,57 @@ struct PeParams {
   double lo = 0.7, hi = 1.4;
 };
 
+// Sensor and actuator models of `wmm-scenario/2` (host_sim/include/wmm/sim/models.hpp runs them).
+// Every default is the ideal plant of spec section 5.
+struct Models {
+  // Wheel motors: first-order speed response to duty, driven by the firmware's inner PI loop
+  // (fw::WheelSpeedPi) on encoder counts. time_constant == 0: no motor model, the wheel turns at
+  // its set-point exactly (the other wheel keys then have no effect).
+  struct Wheels {
+    double time_constant = 0;      // s
+    double max_speed = 100;        // rad/s at full duty (steady state), saturation with the PI's duty limit
+    std::uint32_t counts_per_rev = 2000;  // encoder (the firmware's default)
+    double inner_period = 0.001;   // s, the PI and encoder rate (SysTick, 1 kHz)
+  } wheels;
+  // Joint servos: the rate set-point integrates into a position set-point; the joint follows it
+  // with a first-order lag, limited in rate and position; feedback quantised.
+  struct Servos {
+    double time_constant = 0;  // s; 0 = no lag
+    double max_rate = std::numeric_limits<double>::infinity();  // rad/s
+    std::array<std::array<double, 2>, 3> limits{{{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()},
+                                                 {-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()},
+                                                 {-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()}}};  // rad
+    double resolution = 0;     // rad, feedback quantum; 0 = exact
+  } servos;
+  // Seam sensor (e1, e2, e3 as the controller receives them).
+  struct SeamSensor {
+    double resolution = 0;          // m, quantum of e1, e2; 0 = exact
+    double noise = 0;               // m, standard deviation of white Gaussian noise on e1, e2
+    double heading_resolution = 0;  // rad
+    double heading_noise = 0;       // rad
+    std::uint32_t latency_ticks = 0;  // the reading of tick k reaches the controller at k + latency
+    double dropout = 0;             // probability per tick that no reading arrives (the last one is held)
+    std::uint64_t seed = 1;
+  } seam_sensor;
+  // Wheel slip: the ground speed of each wheel is scale × r × ω during [start, end).
+  struct Slip {
+    double right = 1, left = 1;
+    double start = 0, end = std::numeric_limits<double>::infinity();  // s
+  } slip;
+
+  [[nodiscard]] bool wheels_on() const { return wheels.time_constant > 0; }
+  [[nodiscard]] bool servos_on() const;
+  [[nodiscard]] bool sensor_on() const;
+  [[nodiscard]] bool slip_on() const { return right_or_left_slips(); }
+  [[nodiscard]] bool ideal() const { return !wheels_on() && !servos_on() && !sensor_on() && !slip_on(); }
+
+ private:
+  [[nodiscard]] bool right_or_left_slips() const { return slip.right != 1.0 || slip.left != 1.0; }
+};
+
 struct Scenario {
   std::string file;  // as given to load_scenario, for messages
+  int schema_version = 1;
   std::string name;
   double duration = 0;  // s
   double period = 0;    // s
@@ -66,6 +118,8 @@ struct Scenario {
     std::array<double, 3> links{};
     double wheel_radius = 0, half_wheelbase = 0;
   } estimates;
+
+  Models models;  // wmm-scenario/2 only; all ideal for version 1
 
   // Number of ticks N = duration / period (rows k = 0..N of a trace).
   [[nodiscard]] std::uint32_t ticks() const;
