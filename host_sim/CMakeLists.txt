@@ -20,7 +20,8 @@ message(STATUS "wmm-sim: fixed backend ${WMM_SIM_FIXED}")
 
 add_library(wmm_sim STATIC
   src/scenario.cpp src/seam.cpp src/plant.cpp src/double_controller.cpp src/runner.cpp
-  src/backends.cpp src/cli_hooks.cpp src/core_config.cpp src/models.cpp)
+  src/backends.cpp src/cli_hooks.cpp src/core_config.cpp src/models.cpp src/sweep.cpp
+  src/sweep_cli.cpp)
 target_include_directories(wmm_sim PUBLIC include)
 # wmm_fw: the firmware's inner wheel PI (header code) drives the wheel motor model.
 target_link_libraries(wmm_sim PUBLIC wmm_core wmm_fw Eigen3::Eigen nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)

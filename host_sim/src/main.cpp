@@ -16,6 +16,7 @@
 #endif
 #include "wmm/sim/runner.hpp"
 #include "wmm/sim/scenario.hpp"
+#include "wmm/sim/sweep_cli.hpp"
 
 namespace fs = std::filesystem;
 using namespace wmm::sim;
@@ -113,8 +114,8 @@ int main(int argc, char** argv) {
   RunArgs a;
   std::string controllers;
   for (const auto& b : backends()) controllers += "\n  " + b.name + ": " + b.description;
-  auto* run_cmd = app.add_subcommand("run", "run a wmm-scenario/1 file; writes DIR/trace.csv and DIR/summary.json");
-  run_cmd->add_option("scenario", a.scenario, "scenario file (JSON, schema wmm-scenario/1)")->required();
+  auto* run_cmd = app.add_subcommand("run", "run a wmm-scenario/1 or /2 file; writes DIR/trace.csv and DIR/summary.json");
+  run_cmd->add_option("scenario", a.scenario, "scenario file (JSON, schema wmm-scenario/1 or /2)")->required();
   run_cmd->add_option("--out,-o", a.out_dir, "output folder (created if missing)")->required();
   run_cmd->add_option("--controller,-c", a.controller, "controller backend (default " + default_backend() + "):" + controllers);
   run_cmd->add_option("--substeps", a.substeps, "RK4 sub-steps per control tick (default 10)")->check(CLI::PositiveNumber);
@@ -129,8 +130,11 @@ int main(int argc, char** argv) {
   std::vector<std::string> to_check;
   check_cmd->add_option("scenarios", to_check, "scenario files")->required();
 
+  const auto sweep = add_sweep_commands(app);
+
   CLI11_PARSE(app, argc, argv);
   try {
+    if (const int rc = sweep(); rc >= 0) return rc;
     if (*check_cmd) {
       for (const auto& f : to_check) {
         const Scenario sc = load_scenario(f);

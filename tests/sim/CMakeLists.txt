@@ -1,6 +1,6 @@
 # Simulator suite: scenario loader, seam, plant, double reference, runner/CLI, fixed vs double.
 set(sim_tests test_scenario.cpp test_seam.cpp test_plant.cpp test_double_controller.cpp test_runner.cpp
-  test_models.cpp)
+  test_models.cpp test_sweep.cpp)
 if(WMM_SIM_FIXED)
   list(APPEND sim_tests test_fixed_vs_double.cpp)
 endif()
