@@ -82,7 +82,7 @@ int sweep_command(const State& a) {
       if (!tty && tenth == last_tenth) return;
       last_tenth = tenth;
       std::fprintf(stderr, tty ? "\rwmm-sim sweep: %llu/%llu runs, %.1f runs/s   " : "wmm-sim sweep: %llu/%llu runs, %.1f runs/s\n",
-                   static_cast<unsigned long long>(done), static_cast<unsigned long long>(total), s > 0 ? done / s : 0.0);
+                   static_cast<unsigned long long>(done), static_cast<unsigned long long>(total), s > 0 ? static_cast<double>(done) / s : 0.0);
       if (tty && done == total) std::fputc('\n', stderr);
     };
   }
@@ -109,15 +109,15 @@ int sweep_command(const State& a) {
   meta["steady_window_s"] = spec.steady_window;
   meta["jobs"] = jobs;
   meta["seconds"] = secs;
-  meta["runs_per_second"] = secs > 0 ? rows.size() / secs : 0.0;
+  meta["runs_per_second"] = secs > 0 ? static_cast<double>(rows.size()) / secs : 0.0;
   fs::create_directories(a.out_dir);
   write_atomically(fs::path(a.out_dir) / "runs.csv", csv);
   write_atomically(fs::path(a.out_dir) / "sweep.json", meta.dump(2) + "\n");
   std::printf("sweep %s: %zu runs (shard %llu/%llu of %llu) on %u threads in %.1f s, %.1f runs/s; converged %llu (%.1f %%), failed %llu\n",
               spec.base.name.c_str(), rows.size(), static_cast<unsigned long long>(opt.shard),
               static_cast<unsigned long long>(opt.shards), static_cast<unsigned long long>(spec.runs()), jobs, secs,
-              secs > 0 ? rows.size() / secs : 0.0, static_cast<unsigned long long>(converged),
-              rows.empty() ? 0.0 : 100.0 * converged / rows.size(), static_cast<unsigned long long>(failed));
+              secs > 0 ? static_cast<double>(rows.size()) / secs : 0.0, static_cast<unsigned long long>(converged),
+              rows.empty() ? 0.0 : 100.0 * static_cast<double>(converged) / static_cast<double>(rows.size()), static_cast<unsigned long long>(failed));
   return 0;
 }
 
@@ -158,10 +158,7 @@ int merge_command(const State& a) {
   }
   std::string out = header + "\n";
   std::uint64_t converged = 0;
-  for (const auto& [run, line] : rows) {
-    out += line + "\n";
-    // converged is the column after the variables: count from the header.
-  }
+  for (const auto& [run, line] : rows) out += line + "\n";
   {
     std::istringstream h(header);
     std::string col;
@@ -182,7 +179,7 @@ int merge_command(const State& a) {
   meta["runs"] = rows.size();
   meta["converged"] = converged;
   meta["seconds"] = seconds;
-  meta["runs_per_second"] = seconds > 0 ? rows.size() / seconds : 0.0;
+  meta["runs_per_second"] = seconds > 0 ? static_cast<double>(rows.size()) / seconds : 0.0;
   meta["merged_from"] = a.merge_in;
   fs::create_directories(a.merge_out);
   write_atomically(fs::path(a.merge_out) / "runs.csv", out);

@@ -69,7 +69,9 @@ TEST_P(BadSweepFile, NamesFileAndKeyAndWritesNothing) {
   } catch (const ScenarioError& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find(c.expect), std::string::npos) << "message: " << msg << "\nexpected: " << c.expect;
-    if (std::string(c.label) != "missing_scenario_file") EXPECT_EQ(msg.rfind(file.string() + ": ", 0), 0u) << msg;
+    if (std::string(c.label) != "missing_scenario_file") {
+      EXPECT_EQ(msg.rfind(file.string() + ": ", 0), 0u) << msg;
+    }
   }
   std::string output;
   const fs::path out = dir / "out";
