@@ -1,5 +1,6 @@
-// wmm-sim: runs a scenario with a controller backend against the ideal plant and writes
-// trace.csv and summary.json into the output folder (whole files or nothing).
+// wmm-sim: runs a scenario with a controller backend against the plant (ideal, or with the
+// wmm-scenario/2 models) and writes trace.csv and summary.json into the output folder (whole
+// files or nothing); `sweep` and `sweep-merge` live in sweep_cli.cpp.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -108,7 +109,7 @@ int run_command(const RunArgs& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"wmm-sim: welding mobile manipulator simulator (ideal plant of the control-law spec, section 5)"};
+  CLI::App app{"wmm-sim: welding mobile manipulator simulator (ideal plant of the control-law spec, section 5; sensor and actuator models with wmm-scenario/2)"};
   app.require_subcommand(1);
 
   RunArgs a;
