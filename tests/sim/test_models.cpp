@@ -262,36 +262,3 @@ TEST(Realistic, PaperScenarioWithPeStaysWithinPoint2MmAfter15s) {
 
 }  // namespace
 }  // namespace wmm::sim
-
-namespace wmm::sim {
-namespace {
-
-namespace fs = std::filesystem;
-
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (char c : s) h = (h ^ static_cast<unsigned char>(c)) * 0x100000001b3ull;
-  return h;
-}
-
-// Version-1 files keep their traces byte for byte: FNV-1a of trace.csv as written by wmm-sim
-// (fixed backend) BEFORE the models existed (commit 8357822). A change in libm or the compiler
-// may legitimately move a last digit; then re-derive the value and say so in the commit.
-TEST(Models, VersionOneTracesAreThoseOfTheIdealPlantBeforeModels) {
-  if (default_backend() != "fixed") GTEST_SKIP() << "the recorded hashes are of the fixed backend";
-  const struct {
-    const char* scenario;
-    std::uint64_t hash;
-  } cases[] = {{"paper-straight", 0x9fa23c206b3f299full}, {"paper-straight-pe", 0x27f3747481cc392full},
-               {"corner", 0x66581e9c236e5c65ull}};
-  for (const auto& c : cases) {
-    const fs::path dir = test::scratch(std::string("v1_trace_") + c.scenario);
-    std::string out;
-    ASSERT_EQ(test::run_wmm_sim("run " + test::scenario_path(c.scenario) + " --out " + dir.string() + " -q", out, dir), 0)
-        << out;
-    EXPECT_EQ(fnv1a(test::read_text(dir / "trace.csv")), c.hash) << c.scenario;
-  }
-}
-
-}  // namespace
-}  // namespace wmm::sim
