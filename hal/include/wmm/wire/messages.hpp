@@ -21,6 +21,8 @@ enum class MsgType : std::uint8_t {
   error = 5,     // either way: a detected fault of the link or the firmware
   status = 6,    // firmware → host, every so many ticks: health figures
   command = 7,   // host/operator station → firmware: start, stop, clear a safe stop
+  log_header = 8,  // flight-recorder log: format version, build id, the core Config (wire/log.hpp)
+  log_record = 9,  // flight-recorder log: one control tick, inputs, outputs, estimates, state
 };
 
 // Bits of SensorFrame::valid.
@@ -117,7 +119,9 @@ constexpr std::size_t kActuatorSize = 77;
 constexpr std::size_t kErrorSize = 9;
 constexpr std::size_t kStatusSize = 32;
 constexpr std::size_t kCommandSize = 1;
-constexpr std::size_t kMaxPayload = kConfigSize;
+constexpr std::size_t kLogHeaderSize = 1 + 24 + 1 + kConfigSize;  // 136
+constexpr std::size_t kLogRecordSize = 4 + 41 + 40 + 8 + 20 + 5 + 1;  // 119
+constexpr std::size_t kMaxPayload = kLogHeaderSize;
 
 // Payload size of a known type, 0 for an unknown one.
 constexpr std::size_t payload_size(std::uint8_t type) {
@@ -129,6 +133,8 @@ constexpr std::size_t payload_size(std::uint8_t type) {
     case MsgType::error: return kErrorSize;
     case MsgType::status: return kStatusSize;
     case MsgType::command: return kCommandSize;
+    case MsgType::log_header: return kLogHeaderSize;
+    case MsgType::log_record: return kLogRecordSize;
   }
   return 0;
 }
@@ -287,8 +293,9 @@ constexpr void pack(ByteWriter& w, const core::Config& c) {
   w.u8(static_cast<std::uint8_t>((b.project_links ? 1u : 0u) | (b.singularity_guard ? 2u : 0u) |
                                  (b.limit_joint_rates ? 4u : 0u) | (b.limit_wheel_rates ? 8u : 0u)));
 }
-// False on a wrong size, an unknown wheel law or unknown switch bits.
-constexpr bool unpack(ByteReader& r, core::Config& c) {
+// The Config's fields (no size check, for messages that embed a Config); false on an unknown
+// wheel law or unknown switch bits.
+constexpr bool unpack_fields(ByteReader& r, core::Config& c) {
   using detail::word;
   word(r, c.period);
   for (auto& k : c.k14) word(r, k);
@@ -318,8 +325,10 @@ constexpr bool unpack(ByteReader& r, core::Config& c) {
   b.singularity_guard = (sw & 2u) != 0u;
   b.limit_joint_rates = (sw & 4u) != 0u;
   b.limit_wheel_rates = (sw & 8u) != 0u;
-  return r.exact();
+  return true;
 }
+// False on a wrong size, an unknown wheel law or unknown switch bits.
+constexpr bool unpack(ByteReader& r, core::Config& c) { return unpack_fields(r, c) && r.exact(); }
 
 // Which field made unpack(Config) fail, as the core::ConfigError index that bad_config reports
 // (kOk if the payload decodes).
