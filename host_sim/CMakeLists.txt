@@ -31,6 +31,13 @@ target_link_libraries(wmm_sim PRIVATE wmm_warnings)
 add_executable(wmm-sim src/main.cpp)
 target_link_libraries(wmm-sim PRIVATE wmm_sim wmm_warnings)
 
+# Flight-recorder logs and wmm-replay (issue 5); wmm-sim --log writes them.
+if(WMM_SIM_FIXED)
+  add_subdirectory(replay)
+  target_link_libraries(wmm-sim PRIVATE wmm_replay)
+  target_compile_definitions(wmm-sim PRIVATE WMM_SIM_HAVE_LOG=1)
+endif()
+
 # The paper scenario's recorded controller inputs, for the ARM bit-identity test
 # (point WMM_CORE_REPLAY_INPUTS of the m3/m4 presets at this file).
 if(WMM_SIM_FIXED)

@@ -14,6 +14,10 @@
 #ifdef WMM_SIM_HAVE_FIXED
 #include "wmm/sim/input_record.hpp"
 #endif
+#ifdef WMM_SIM_HAVE_LOG
+#include "wmm/replay/log_io.hpp"
+#include "wmm/sim/core_config.hpp"
+#endif
 #include "wmm/sim/runner.hpp"
 #include "wmm/sim/scenario.hpp"
 
@@ -23,7 +27,7 @@ using namespace wmm::sim;
 namespace {
 
 struct RunArgs {
-  std::string scenario, out_dir, controller = default_backend(), record_inputs, wheel_law;
+  std::string scenario, out_dir, controller = default_backend(), record_inputs, wheel_law, log;
   int substeps = 10;
   bool quiet = false;
 };
@@ -68,12 +72,57 @@ int run_command(const RunArgs& a) {
   if (!a.record_inputs.empty()) throw std::invalid_argument("--record-inputs needs the fixed-point core, not built in");
 #endif
 
+#ifdef WMM_SIM_HAVE_LOG
+  std::optional<PendingFile> log_file;
+  std::optional<wmm::replay::LogWriter> log_writer;
+  if (!a.log.empty()) {
+    log_file.emplace(a.log);
+    wmm::wire::LogHeader h;
+    h.config = core_config(sc);
+    h.source = a.controller == "pil" ? wmm::wire::LogSource::pil_host : wmm::wire::LogSource::host_sim;
+    const std::string id = backend->build_id();
+    for (std::size_t i = 0; i < id.size() && i < h.build_id.size(); ++i) h.build_id[i] = id[i];
+    log_writer.emplace(log_file->temp_path.string(), h);
+  }
+#else
+  if (!a.log.empty()) throw std::invalid_argument("--log needs the fixed-point core, not built in");
+#endif
+
   TraceWriter writer(trace.temp_path.string());
   RunOptions opt;
   opt.substeps = a.substeps;
   opt.on_row = [&writer](const TraceRow& r) { writer.write(r); };
 #ifdef WMM_SIM_HAVE_FIXED
-  if (recorder) opt.on_tick = [&recorder](const TickInput& in, const TickOutput&) { recorder->write(in); };
+  if (recorder || log_writer) {
+    opt.on_tick = [&](const TickInput& in, const TickOutput& out) {
+      if (recorder) recorder->write(in);
+#ifdef WMM_SIM_HAVE_LOG
+      if (log_writer) {
+        if (!out.raw) throw std::invalid_argument("--log needs a fixed-point backend (fixed or pil), not " + a.controller);
+        const RawOutputs& r = *out.raw;
+        wmm::core::Outputs o;
+        for (std::size_t i = 0; i < 3; ++i) {
+          o.theta_dot[i] = wmm::core::Rate::from_raw(r.theta_dot[i]);
+          o.used.links[i] = wmm::core::Length::from_raw(r.links[i]);
+        }
+        o.v_P = wmm::core::Speed::from_raw(r.v_P);
+        o.omega_P = wmm::core::Rate::from_raw(r.omega_P);
+        o.omega_rw = wmm::core::WheelRate::from_raw(r.omega_rw);
+        o.omega_lw = wmm::core::WheelRate::from_raw(r.omega_lw);
+        o.e4 = wmm::core::Length::from_raw(r.e4);
+        o.e5 = wmm::core::Length::from_raw(r.e5);
+        o.e6 = wmm::core::Angle::from_raw(r.e6);
+        o.used.a1 = wmm::core::InvLength::from_raw(r.a1);
+        o.used.a2 = wmm::core::Ratio::from_raw(r.a2);
+        o.flags = r.flags;
+        o.saturations = r.saturations;
+        // The ideal plant has no encoders: counts 0, declared current (as the PIL sensor frames).
+        log_writer->write(wmm::wire::make_log_record(in.tick, quantize_inputs(in), {0, 0}, wmm::wire::kValidAll, o, true,
+                                                     out.fw_state, out.fw_flags));
+      }
+#endif
+    };
+  }
 #endif
   const bool tty = isatty(STDERR_FILENO) != 0;
   int last_percent = -1;
@@ -94,11 +143,17 @@ int run_command(const RunArgs& a) {
 #ifdef WMM_SIM_HAVE_FIXED
   if (recorder) recorder->close();
 #endif
+#ifdef WMM_SIM_HAVE_LOG
+  if (log_writer) log_writer->close();
+#endif
   write_text(summary.temp_path, summary_json(s));
 
   trace.commit();
   summary.commit();
   if (record) record->commit();
+#ifdef WMM_SIM_HAVE_LOG
+  if (log_file) log_file->commit();
+#endif
   std::cout << summary_table(s);
   if (!a.quiet) std::cerr << "wmm-sim: wrote " << trace.final_path.string() << " and " << summary.final_path.string() << "\n";
   return 0;
@@ -122,6 +177,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"paper", "pe", "frozen"}));
   run_cmd->add_option("--record-inputs", a.record_inputs,
                       "also write the quantised controller inputs of every tick to this binary file (the core replay format, wmm/core/record.hpp)");
+  run_cmd->add_option("--log", a.log,
+                      "also write a flight-recorder log (docs/telemetry.md) of every tick; replay it with wmm-replay");
   run_cmd->add_flag("--quiet,-q", a.quiet, "no progress or file messages on stderr (the summary table still goes to stdout)");
   apply_run_option_hooks(*run_cmd, a.controller);
 

@@ -52,7 +52,11 @@ PilBackend::PilBackend(const sim::Scenario& sc, const Options& options) : sessio
 PilBackend::~PilBackend() = default;
 
 sim::TickOutput PilBackend::step(const sim::TickInput& in) {
-  return sim::to_tick_output(to_outputs(session_.step(to_sensor_frame(in.tick, sim::quantize_inputs(in)))));
+  const wire::ActuatorFrame f = session_.step(to_sensor_frame(in.tick, sim::quantize_inputs(in)));
+  sim::TickOutput out = sim::to_tick_output(to_outputs(f));
+  out.fw_state = f.state;
+  out.fw_flags = f.fw_flags;
+  return out;
 }
 
 std::string PilBackend::report() const {

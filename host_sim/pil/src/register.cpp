@@ -25,6 +25,7 @@ class ReportingBackend final : public wmm::sim::ControllerBackend {
   ~ReportingBackend() override { std::fprintf(stderr, "%s\n", pil_.report().c_str()); }
   [[nodiscard]] std::string name() const override { return "pil"; }
   wmm::sim::TickOutput step(const wmm::sim::TickInput& in) override { return pil_.step(in); }
+  [[nodiscard]] std::string build_id() const override { return pil_.session().build_id(); }
 
  private:
   wmm::pil::PilBackend pil_;

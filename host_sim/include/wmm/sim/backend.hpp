@@ -37,6 +37,8 @@ struct TickOutput {
   double r_hat = 0, b_hat = 0;
   std::uint32_t flags = 0;           // wmm::core::Flag bits (0 for the double reference)
   std::optional<RawOutputs> raw;     // set by fixed-point backends
+  std::uint8_t fw_state = 3;         // supervisor state (tracking for in-process backends; PIL: the firmware's)
+  std::uint32_t fw_flags = 0;        // wire::kFw* bits (PIL: the firmware's actuator frame)
 };
 
 class ControllerBackend {
@@ -44,6 +46,8 @@ class ControllerBackend {
   virtual ~ControllerBackend() = default;
   [[nodiscard]] virtual std::string name() const = 0;
   virtual TickOutput step(const TickInput& in) = 0;
+  // Identity of the code behind the backend, for log headers (PIL: the firmware's build id).
+  [[nodiscard]] virtual std::string build_id() const { return "wmm-sim " + name(); }
 };
 
 }  // namespace wmm::sim

@@ -1,0 +1,206 @@
+// Flight-recorder logs on the host: the reader facing damaged logs (exact byte offsets, never a
+// crash), gaps with their exact missing ranges, the replay's bit-for-bit verdict and what-if.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "wmm/replay/log_io.hpp"
+#include "wmm/replay/replay.hpp"
+#include "wmm/sim/quantize.hpp"
+
+namespace w = wmm::wire;
+namespace core = wmm::core;
+namespace rp = wmm::replay;
+
+namespace {
+
+core::Config paper_config() {
+  core::Config c;
+  c.period = core::Period::from(0.01);
+  c.k14 = {core::Gain::from(1.4), core::Gain::from(1.5), core::Gain::from(1.7), core::Gain::from(1.6)};
+  c.k5 = core::CurvatureGain::from(65.0);
+  c.k6 = core::AngleGain::from(1.25);
+  c.gamma = {core::Gamma::from(0.265), core::Gamma::from(0.1875), core::Gamma::from(0.1635)};
+  c.gamma_p = {core::GammaP::from(4640.0), core::GammaP::from(12.4)};
+  c.pe.tau = core::TimeConstant::from(0.5);
+  c.pe.v_n = core::Speed::from(0.0075);
+  c.pe.lambda = core::Gain::from(5.0);
+  c.pe.lo = core::Bound::from(0.7);
+  c.pe.hi = core::Bound::from(1.4);
+  c.initial.links = {core::Length::from(0.195), core::Length::from(0.195), core::Length::from(0.195)};
+  c.initial.a1 = core::InvLength::from(1.0 / 0.027);
+  c.initial.a2 = core::Ratio::from(0.11 / 0.027);
+  return c;
+}
+
+// A log as a controller run writes it: n ticks of smooth inputs near home.
+struct LoggedRun {
+  w::LogHeader header;
+  std::vector<w::LogRecord> records;
+};
+
+LoggedRun make_run(std::size_t n, const core::Config& c = paper_config()) {
+  LoggedRun run;
+  run.header.config = c;
+  run.header.source = w::LogSource::host_sim;
+  core::Controller ctl(c);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = 0.01 * static_cast<double>(k);
+    core::Inputs in;
+    in.theta = {core::Angle::from_raw(static_cast<std::int32_t>((2.356 + 0.01 * std::sin(t)) * (1 << 28))),
+                core::Angle::from(-1.5708), core::Angle::from(0.7854)};
+    in.e1 = core::SeamError::from_raw(static_cast<std::int32_t>(0.005 * std::exp(-t) * 8589934592.0));
+    in.e2 = core::SeamError::from_raw(static_cast<std::int32_t>(0.005 * std::cos(t) * 8589934592.0));
+    in.e3 = core::Angle::from_raw(static_cast<std::int32_t>(0.2 * std::exp(-t) * (1 << 28)));
+    in.v_R = core::Speed::from(0.0075);
+    in.omega_R = core::Rate::zero();
+    const core::Outputs o = ctl.step(in);
+    run.records.push_back(w::make_log_record(static_cast<std::uint32_t>(k), in, {0, 0}, w::kValidAll, o, true, 3, 0));
+  }
+  return run;
+}
+
+rp::LogContents parse(const std::vector<std::uint8_t>& b) { return rp::parse_log(b.data(), b.size()); }
+
+}  // namespace
+
+TEST(Replay, CleanLogMatchesBitForBit) {
+  const LoggedRun run = make_run(300);
+  const auto c = parse(rp::encode_log(run.header, run.records));
+  ASSERT_TRUE(c.issues.empty());
+  ASSERT_EQ(c.records.size(), 300u);
+  const rp::ReplayResult r = rp::run_replay(c, {});
+  EXPECT_EQ(r.ticks.size(), 300u);
+  EXPECT_FALSE(r.first_mismatch);
+  EXPECT_FALSE(r.stopped_at_gap);
+}
+
+TEST(Replay, ATamperedOutputIsTheFirstDivergingTick) {
+  LoggedRun run = make_run(100);
+  run.records[37].theta_dot[1] += 1;  // one LSB
+  run.records[60].a1 += 1;
+  const auto c = parse(rp::encode_log(run.header, run.records));
+  const rp::ReplayResult r = rp::run_replay(c, {});
+  ASSERT_TRUE(r.first_mismatch);
+  EXPECT_EQ(c.records[r.ticks[*r.first_mismatch].record].tick, 37u);
+  EXPECT_EQ(rp::field_list(r.ticks[*r.first_mismatch].mismatch_mask), "theta2_dot");
+  EXPECT_EQ(r.mismatched_ticks, 2u);
+  EXPECT_EQ(r.field_mismatches[13], 1u);  // a1_hat
+}
+
+TEST(Replay, ChangedGainGivesADifferentTrace) {
+  const LoggedRun run = make_run(200);
+  const auto c = parse(rp::encode_log(run.header, run.records));
+  rp::ReplayOptions o;
+  o.modify = [](core::Config& cfg) { rp::apply_setting(cfg, "k1=1.5"); };
+  const rp::ReplayResult r = rp::run_replay(c, o);
+  ASSERT_TRUE(r.first_mismatch);
+  EXPECT_GT(r.mismatched_ticks, 150u);
+  core::Config cfg = paper_config();
+  EXPECT_THROW(rp::apply_setting(cfg, "k9=1"), std::invalid_argument);
+  EXPECT_THROW(rp::apply_setting(cfg, "k1=abc"), std::invalid_argument);
+  rp::apply_setting(cfg, "r=0.025");
+  EXPECT_NEAR(wmm::sim::to_double(cfg.initial.a1), 40.0, 1e-6);
+  EXPECT_NEAR(wmm::sim::to_double(cfg.initial.a2), 0.11 / 0.025, 1e-6);
+}
+
+TEST(Replay, GapIsReportedWithTheExactMissingRangeAndStopsTheReplay) {
+  const LoggedRun run = make_run(50);
+  auto bytes = rp::encode_log(run.header, {});
+  // Records 0..19 with seq 1..20, then records 30..49 with seq 31..50: seq 21..30, ticks 20..29 lost.
+  std::vector<w::LogRecord> a(run.records.begin(), run.records.begin() + 20);
+  std::vector<w::LogRecord> b(run.records.begin() + 30, run.records.end());
+  auto first = rp::encode_log(run.header, a);
+  auto second = rp::encode_log(run.header, b, 30);
+  // Drop the second copy's header frame (seq 30): the stream goes on at seq 31.
+  const auto header_end = std::find(second.begin(), second.end(), std::uint8_t{0}) + 1;
+  first.insert(first.end(), header_end, second.end());
+  const auto c = parse(first);
+  ASSERT_EQ(c.gaps.size(), 1u);
+  EXPECT_EQ(c.gaps[0].first_seq, 21u);
+  EXPECT_EQ(c.gaps[0].last_seq, 30u);
+  EXPECT_EQ(c.gaps[0].frames, 10u);
+  ASSERT_TRUE(c.gaps[0].ticks_known);
+  EXPECT_EQ(c.gaps[0].first_tick, 20u);
+  EXPECT_EQ(c.gaps[0].last_tick, 29u);
+  EXPECT_EQ(rp::describe(c.gaps[0]).rfind("missing seq 21..30 (10 frames), ticks 20..29", 0), 0u);
+
+  const rp::ReplayResult stop = rp::run_replay(c, {});
+  EXPECT_TRUE(stop.stopped_at_gap);
+  EXPECT_EQ(stop.ticks.size(), 20u);
+  EXPECT_FALSE(stop.first_mismatch);
+  rp::ReplayOptions go;
+  go.continue_across_gaps = true;
+  const rp::ReplayResult on = rp::run_replay(c, go);
+  EXPECT_FALSE(on.stopped_at_gap);
+  EXPECT_EQ(on.gaps_crossed, 1u);
+  EXPECT_EQ(on.ticks.size(), 40u);
+  EXPECT_TRUE(on.first_mismatch);  // the missed updates show after the gap
+}
+
+TEST(Replay, CorruptedFrameBecomesAGapAndNamesItsOffset) {
+  const LoggedRun run = make_run(10);
+  auto bytes = rp::encode_log(run.header, run.records);
+  const auto c0 = parse(bytes);
+  const std::size_t off = c0.record_offsets[4];
+  bytes[off + 20] ^= 0x04;
+  const auto c = parse(bytes);
+  EXPECT_EQ(c.crc_errors + c.frame_errors >= 1, true);
+  ASSERT_FALSE(c.issues.empty());
+  EXPECT_EQ(c.issues[0].offset, off);
+  EXPECT_NE(c.issues[0].message.find("byte offset " + std::to_string(off)), std::string::npos);
+  ASSERT_EQ(c.gaps.size(), 1u);
+  EXPECT_EQ(c.gaps[0].first_tick, 4u);
+  EXPECT_EQ(c.gaps[0].last_tick, 4u);
+}
+
+TEST(Replay, TruncatedAtEveryByteOffsetNeverCrashes) {
+  const LoggedRun run = make_run(4);
+  const auto bytes = rp::encode_log(run.header, run.records);
+  const auto full = parse(bytes);
+  for (std::size_t cut = 0; cut < bytes.size(); ++cut) {
+    const auto c = rp::parse_log(bytes.data(), cut);
+    std::size_t complete = 0;
+    for (std::size_t k = 0; k < full.record_offsets.size(); ++k) {
+      if (k + 1 < full.record_offsets.size() ? full.record_offsets[k + 1] <= cut : bytes.size() <= cut) ++complete;
+    }
+    EXPECT_EQ(c.records.size(), complete) << "cut " << cut;
+    if (cut > 0 && bytes[cut - 1] != 0) {
+      ASSERT_FALSE(c.issues.empty()) << "cut " << cut;
+      EXPECT_EQ(c.issues.back().kind, rp::LogIssue::Kind::unterminated);
+      EXPECT_NE(c.issues.back().message.find("byte offset"), std::string::npos);
+    }
+  }
+}
+
+TEST(Replay, RandomBytesAndBitFlipsNeverCrash) {
+  const LoggedRun run = make_run(3);
+  const auto bytes = rp::encode_log(run.header, run.records);
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    for (int bit = 0; bit < 8; ++bit) {
+      auto b = bytes;
+      b[i] = static_cast<std::uint8_t>(b[i] ^ (1u << bit));
+      const auto c = parse(b);
+      EXPECT_LE(c.records.size(), 3u);
+      if (!c.refused && !c.segments.empty()) (void)rp::run_replay(c, {});
+    }
+  }
+  std::mt19937 rng(1);
+  for (int k = 0; k < 100; ++k) {
+    std::vector<std::uint8_t> junk(rng() % 4000);
+    for (auto& x : junk) x = static_cast<std::uint8_t>(rng() % 4 == 0 ? 0 : rng());
+    (void)parse(junk);
+  }
+}
+
+TEST(Replay, HeaderOfAnotherFormatVersionIsRefused) {
+  LoggedRun run = make_run(5);
+  run.header.format_version = 2;
+  const auto c = parse(rp::encode_log(run.header, run.records));
+  EXPECT_TRUE(c.refused);
+  EXPECT_NE(c.refusal.find("log format version 2"), std::string::npos) << c.refusal;
+  EXPECT_NE(c.refusal.find("reads log format version 1"), std::string::npos) << c.refusal;
+  EXPECT_TRUE(c.records.empty());
+}
