@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "wmm/core/controller.hpp"
 #include "wmm/replay/log_io.hpp"
 #include "wmm/replay/replay.hpp"
 #include "wmm/sim/quantize.hpp"

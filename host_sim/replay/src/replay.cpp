@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "wmm/core/controller.hpp"
 #include "wmm/sim/quantize.hpp"
 
 namespace wmm::replay {

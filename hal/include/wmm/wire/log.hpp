@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "wmm/core/controller.hpp"
+#include "wmm/core/interface.hpp"
 #include "wmm/wire/bytes.hpp"
 #include "wmm/wire/messages.hpp"
 

@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "wmm/core/controller.hpp"
+#include "wmm/core/interface.hpp"
 #include "wmm/wire/bytes.hpp"
 
 namespace wmm::wire {
