@@ -17,6 +17,7 @@
 #include "wmm/hal/stm32/servos.hpp"
 #include "wmm/hal/stm32/timing.hpp"
 #include "wmm/hal/stm32/usart.hpp"
+#include "wmm/wire/log.hpp"
 #include "wmm/hal/stm32/wheel_pwm.hpp"
 
 extern "C" std::uint32_t wmm_rt_stack_used();
@@ -113,6 +114,16 @@ int main() {
   st::IndependentWatchdog<> watchdog(st::block<st::IwdgRegs>(st::addr::kIwdg));
   watchdog.start(kWatchdogMs);
   link.send(wire::Hello{fw::build_id(), 1, static_cast<std::uint8_t>(app.supervisor().state())});
+  // Flight recorder (docs/telemetry.md): a log header now and after every accepted config, a
+  // log record every tick; a capture of USART1 is a log file for wmm-replay.
+  const auto send_log_header = [&](const core::Config& c) {
+    wire::LogHeader h;
+    h.build_id = fw::build_id();
+    h.source = wire::LogSource::board;
+    h.config = c;
+    link.send(h);
+  };
+  send_log_header(config);
 
   std::uint32_t ticks = 0;
   fw::OperatorRequests operator_requests;  // start/stop/clear from USART1 (wire::OperatorCommand)
@@ -129,6 +140,7 @@ int main() {
         }
         config = link.config();
         app.configure(config);
+        send_log_header(config);
         operator_requests.on_start();  // a config from the operator's station means "weld with this"
         break;
       }
@@ -149,6 +161,8 @@ int main() {
     if (monitor.overrun_last_tick()) app.add_fw_flags(wire::kFwOverrun);
     events.after_tick(monitor, app.supervisor(), [&](const wire::ErrorReport& e) { link.send(e); });
     link.send(f);
+    link.send(wire::make_log_record(ticks, app.last_inputs(), board.wheels.counts(), app.last_sensor_valid(),
+                                    app.last_outputs(), app.last_stepped(), f.state, f.fw_flags));
     if (++ticks % 100u == 0u) {
       const wire::SequenceCheck& sq = board.seam.sequence();
       link.send(wire::Status{ticks, wmm_rt_stack_used(), monitor.worst_duration(), monitor.overruns(),

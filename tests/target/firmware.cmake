@@ -71,3 +71,21 @@ add_test(NAME firmware.qemu_link_timeout
           ${_scenarios}/paper-straight.json ${CMAKE_CURRENT_BINARY_DIR}/link_timeout)
 set_tests_properties(firmware.qemu_link_timeout PROPERTIES TIMEOUT 60 LABELS qemu
   PASS_REGULAR_EXPRESSION "link timeout: fault \\(cause link\\)")
+
+# Flight-recorder log of a PIL run (issue 5): wmm-sim --pil --log writes the log of 6,001 ticks
+# the firmware computed; wmm-replay re-runs the host core on it and must match bit for bit.
+set(_sim ${WMM_HOST_BUILD_DIR}/host_sim/wmm-sim)
+set(_replay ${WMM_HOST_BUILD_DIR}/host_sim/replay/wmm-replay)
+foreach(law paper pe)
+  add_test(NAME pil.log_replays_bit_identically.${law}
+    COMMAND /bin/sh -c "${_sim} run ${_scenarios}/paper-straight.json --out ${CMAKE_CURRENT_BINARY_DIR}/pil-log-${law} --pil --wheel-law ${law} --firmware $<TARGET_FILE:wmm_qemu> --quiet --log ${CMAKE_CURRENT_BINARY_DIR}/pil-${law}.wmmlog > /dev/null && ${_replay} ${CMAKE_CURRENT_BINARY_DIR}/pil-${law}.wmmlog && ${_replay} summary ${CMAKE_CURRENT_BINARY_DIR}/pil-${law}.wmmlog")
+  set_tests_properties(pil.log_replays_bit_identically.${law} PROPERTIES TIMEOUT 180 LABELS "qemu;pil;replay"
+    PASS_REGULAR_EXPRESSION "PIL run \\(host side\\).*6001 ticks, 17 fields each: outputs match the log bit for bit.*gaps: 0")
+endforeach()
+
+# The board image's USART1 capture is a flight-recorder log: header + one record per tick.
+add_test(NAME firmware.board_capture_is_a_log
+  COMMAND ${_replay} summary ${CMAKE_CURRENT_BINARY_DIR}/board_usart1.bin)
+set_tests_properties(firmware.board_capture_is_a_log PROPERTIES TIMEOUT 30 LABELS "qemu;replay"
+  DEPENDS firmware.board_boots_idle_under_qemu
+  PASS_REGULAR_EXPRESSION "source board|board, wheel law.*ticks: [1-9][0-9]*.*gaps: 0")

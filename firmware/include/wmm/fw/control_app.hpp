@@ -42,8 +42,11 @@ class ControlApp {
     f.fw_flags = event_flags;
     if ((status.sensor_valid & wire::kValidAll) != wire::kValidAll) f.fw_flags |= wire::kFwSensorInvalid;
     core::Outputs out{};
+    inputs_ = core::Inputs{joints.theta, seam.e1, seam.e2, seam.e3, seam.v_R, seam.omega_R};
+    sensor_valid_ = status.sensor_valid;
+    stepped_ = cmd.step_controller;
     if (cmd.step_controller) {
-      out = controller_->step(core::Inputs{joints.theta, seam.e1, seam.e2, seam.e3, seam.v_R, seam.omega_R});
+      out = controller_->step(inputs_);
       supervisor_.end_tick(out.flags);
       f.core_flags = out.flags;
       f.saturations = out.saturations;
@@ -82,8 +85,15 @@ class ControlApp {
       was_driving_ = false;
     }
     f.state = static_cast<std::uint8_t>(supervisor_.state());
+    outputs_ = out;
     return f;
   }
+
+  // The last tick as the flight recorder logs it (wire/log.hpp): what the core saw and answered.
+  [[nodiscard]] const core::Inputs& last_inputs() const { return inputs_; }
+  [[nodiscard]] const core::Outputs& last_outputs() const { return outputs_; }
+  [[nodiscard]] bool last_stepped() const { return stepped_; }
+  [[nodiscard]] std::uint8_t last_sensor_valid() const { return sensor_valid_; }
 
   // Events known only after the tick ran (e.g. the tick monitor's long-tick verdict after
   // tick_finished) go into the frame before it is sent.
@@ -102,6 +112,10 @@ class ControlApp {
   bool was_driving_ = false;
   bool held_ = false;
   wire::ActuatorFrame frame_{};
+  core::Inputs inputs_{};
+  core::Outputs outputs_{};
+  bool stepped_ = false;
+  std::uint8_t sensor_valid_ = 0;
 };
 
 }  // namespace wmm::fw

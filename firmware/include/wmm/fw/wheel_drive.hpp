@@ -21,10 +21,14 @@ class ClosedLoopWheels {
   }
   void brake() { braked_ = true; }
   [[nodiscard]] bool feedback_valid() const { return started_; }
+  // Encoder counts of the last inner step (the flight recorder's wheel_counts).
+  [[nodiscard]] std::array<std::int32_t, 2> counts() const { return {last_counts_[0], last_counts_[1]}; }
 
   // Inner loop period: encoders → PI → duty, or brake.
   void inner_step() {
     const std::array<std::int32_t, 2> counts = enc_.read();
+    last_counts_[0] = counts[0];
+    last_counts_[1] = counts[1];
     started_ = true;
     for (std::size_t i = 0; i < 2; ++i) {
       if (braked_) {
@@ -43,6 +47,7 @@ class ClosedLoopWheels {
   std::array<float, 2> setpoint_{};
   volatile bool braked_ = true;
   bool started_ = false;
+  volatile std::int32_t last_counts_[2] = {0, 0};
 };
 
 }  // namespace wmm::fw
