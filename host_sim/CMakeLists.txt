@@ -36,6 +36,14 @@ if(WMM_SIM_FIXED)
   add_subdirectory(replay)
   target_link_libraries(wmm-sim PRIVATE wmm_replay)
   target_compile_definitions(wmm-sim PRIVATE WMM_SIM_HAVE_LOG=1)
+  # The git revision in the log header's build id (as the firmware images do).
+  set(_rev_h ${CMAKE_CURRENT_BINARY_DIR}/generated/wmm_build_rev.h)
+  add_custom_target(wmm_sim_build_rev
+    COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DVERSION=${PROJECT_VERSION} -DOUT=${_rev_h}
+            -P ${CMAKE_SOURCE_DIR}/firmware/build_rev.cmake
+    BYPRODUCTS ${_rev_h} COMMENT "wmm-sim build id: git revision" VERBATIM)
+  add_dependencies(wmm-sim wmm_sim_build_rev)
+  target_include_directories(wmm-sim PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 endif()
 
 # The paper scenario's recorded controller inputs, for the ARM bit-identity test

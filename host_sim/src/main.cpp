@@ -15,6 +15,7 @@
 #include "wmm/sim/input_record.hpp"
 #endif
 #ifdef WMM_SIM_HAVE_LOG
+#include "wmm_build_rev.h"
 #include "wmm/replay/log_io.hpp"
 #include "wmm/sim/core_config.hpp"
 #endif
@@ -80,7 +81,8 @@ int run_command(const RunArgs& a) {
     wmm::wire::LogHeader h;
     h.config = core_config(sc);
     h.source = a.controller == "pil" ? wmm::wire::LogSource::pil_host : wmm::wire::LogSource::host_sim;
-    const std::string id = backend->build_id();
+    // PIL: the firmware's identity; in-process backends: this program's.
+    const std::string id = a.controller == "pil" ? backend->build_id() : std::string("wmm-sim ") + WMM_BUILD_REV;
     for (std::size_t i = 0; i < id.size() && i < h.build_id.size(); ++i) h.build_id[i] = id[i];
     log_writer.emplace(log_file->temp_path.string(), h);
   }
