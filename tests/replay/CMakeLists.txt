@@ -33,3 +33,9 @@ set_tests_properties(replay.truncated_log_names_offset PROPERTIES TIMEOUT 60 FIX
 add_test(NAME replay.not_a_log
   COMMAND /bin/sh -c "$<TARGET_FILE:wmm-replay> ${CMAKE_SOURCE_DIR}/README.md; echo rc=$?")
 set_tests_properties(replay.not_a_log PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "no log header.*rc=3")
+# One LSB of θ̇_d2 at tick 1234 (payload offset 49, CRC recomputed): the first diverging tick and
+# field are named and the exit status is 1.
+add_test(NAME replay.mismatch_names_tick_and_field
+  COMMAND /bin/sh -c "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tamper.py ${_out}/hs.wmmlog ${_out}/tampered.wmmlog 1234 49 && $<TARGET_FILE:wmm-replay> ${_out}/tampered.wmmlog; echo rc=$?")
+set_tests_properties(replay.mismatch_names_tick_and_field PROPERTIES TIMEOUT 60 FIXTURES_REQUIRED host_sim_log
+  PASS_REGULAR_EXPRESSION "MISMATCH: first diverging tick 1234 \\(record at byte offset [0-9]+\\), fields: theta2_dot.*1 of 6001 ticks differ.*rc=1")
