@@ -61,7 +61,7 @@ add_test(NAME firmware.board_boots_idle_under_qemu
           -DDUMP=${WMM_HOST_BUILD_DIR}/host_sim/pil/wmm-wire-dump -DOUT=${CMAKE_CURRENT_BINARY_DIR}/board_usart1.bin
           -P ${CMAKE_SOURCE_DIR}/firmware/board_smoke.cmake)
 set_tests_properties(firmware.board_boots_idle_under_qemu PROPERTIES TIMEOUT 60 LABELS qemu
-  PASS_REGULAR_EXPRESSION "summary: hello 1 configured 1 actuator [1-9][0-9]* status [0-9]+ error 0 boot 0 idle [1-9][0-9]* armed 0 tracking 0 safe_stop 0 fault 0 torch_on 0 decoder_errors 0 lost 0 duplicates 0")
+  PASS_REGULAR_EXPRESSION "summary: hello 1 configured 1 actuator [1-9][0-9]* status [0-9]+ error 0 boot 0 idle [1-9][0-9]* armed 0 tracking 0 safe_stop 0 fault 0 torch_on 0 decoder_errors 0 lost 0 duplicates 0 log_header 1 log_record [1-9][0-9]*")
 
 # The QEMU image's firmware-side link timeout (kLinkTimeoutPeriods = 500 → 5 s at 10 ms): the
 # host goes quiet after 20 ticks; the firmware must fault with cause link.

@@ -68,6 +68,9 @@ int main(int argc, char** argv) {
     } else if (w::decode_payload(fr, e)) {
       ++types["error"];
       if (verbose) std::printf("%5u error code %u detail %u\n", fr.seq, unsigned(e.code), e.detail);
+    } else if (fr.type == w::MsgType::log_header || fr.type == w::MsgType::log_record) {
+      ++types[fr.type == w::MsgType::log_header ? "log_header" : "log_record"];  // wmm-replay decodes these
+      if (verbose) std::printf("%5u %s\n", fr.seq, fr.type == w::MsgType::log_header ? "log header" : "log record");
     } else {
       ++types["other"];
     }
@@ -75,7 +78,7 @@ int main(int argc, char** argv) {
   std::printf("summary: hello %u configured %u actuator %u status %u error %u", types["hello"], configured,
               types["actuator"], types["status"], types["error"]);
   for (int i = 0; i < 6; ++i) std::printf(" %s %u", state_names[i], states[i]);
-  std::printf(" torch_on %u decoder_errors %u lost %u duplicates %u\n", torch_on, dec.errors().total(), seq.lost(),
-              seq.duplicates());
+  std::printf(" torch_on %u decoder_errors %u lost %u duplicates %u log_header %u log_record %u\n", torch_on,
+              dec.errors().total(), seq.lost(), seq.duplicates(), types["log_header"], types["log_record"]);
   return 0;
 }
