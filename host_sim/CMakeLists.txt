@@ -34,6 +34,21 @@ target_link_libraries(wmm_sim PRIVATE wmm_warnings)
 add_executable(wmm-sim src/main.cpp)
 target_link_libraries(wmm-sim PRIVATE wmm_sim wmm_warnings)
 
+# Flight-recorder logs and wmm-replay (issue 5); wmm-sim --log writes them.
+if(WMM_SIM_FIXED)
+  add_subdirectory(replay)
+  target_link_libraries(wmm-sim PRIVATE wmm_replay)
+  target_compile_definitions(wmm-sim PRIVATE WMM_SIM_HAVE_LOG=1)
+  # The git revision in the log header's build id (as the firmware images do).
+  set(_rev_h ${CMAKE_CURRENT_BINARY_DIR}/generated/wmm_build_rev.h)
+  add_custom_target(wmm_sim_build_rev
+    COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DVERSION=${PROJECT_VERSION} -DOUT=${_rev_h}
+            -P ${CMAKE_SOURCE_DIR}/firmware/build_rev.cmake
+    BYPRODUCTS ${_rev_h} COMMENT "wmm-sim build id: git revision" VERBATIM)
+  add_dependencies(wmm-sim wmm_sim_build_rev)
+  target_include_directories(wmm-sim PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+endif()
+
 # The paper scenario's recorded controller inputs, for the ARM bit-identity test
 # (point WMM_CORE_REPLAY_INPUTS of the m3/m4 presets at this file).
 if(WMM_SIM_FIXED)

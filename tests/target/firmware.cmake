@@ -8,7 +8,7 @@ set(_pil_compare ${WMM_HOST_BUILD_DIR}/host_sim/pil/wmm-pil-compare)
 set(_scenarios ${CMAKE_SOURCE_DIR}/scenarios)
 
 # Full scenarios over the semihosting transport (fast).
-foreach(case "paper-straight;paper" "paper-straight;pe" "arc-left;paper" "arc-left;pe")
+foreach(case "paper-straight;paper" "paper-straight;pe" "arc-left;paper" "arc-left;pe" "paper-straight-realistic;pe")
   list(GET case 0 scenario)
   list(GET case 1 law)
   add_test(NAME pil.identity.${scenario}.${law}
@@ -61,7 +61,7 @@ add_test(NAME firmware.board_boots_idle_under_qemu
           -DDUMP=${WMM_HOST_BUILD_DIR}/host_sim/pil/wmm-wire-dump -DOUT=${CMAKE_CURRENT_BINARY_DIR}/board_usart1.bin
           -P ${CMAKE_SOURCE_DIR}/firmware/board_smoke.cmake)
 set_tests_properties(firmware.board_boots_idle_under_qemu PROPERTIES TIMEOUT 60 LABELS qemu
-  PASS_REGULAR_EXPRESSION "summary: hello 1 configured 1 actuator [1-9][0-9]* status [0-9]+ error 0 boot 0 idle [1-9][0-9]* armed 0 tracking 0 safe_stop 0 fault 0 torch_on 0 decoder_errors 0 lost 0 duplicates 0")
+  PASS_REGULAR_EXPRESSION "summary: hello 1 configured 1 actuator [1-9][0-9]* status [0-9]+ error 0 boot 0 idle [1-9][0-9]* armed 0 tracking 0 safe_stop 0 fault 0 torch_on 0 decoder_errors 0 lost 0 duplicates 0 log_header 1 log_record [1-9][0-9]*")
 
 # The QEMU image's firmware-side link timeout (kLinkTimeoutPeriods = 500 → 5 s at 10 ms): the
 # host goes quiet after 20 ticks; the firmware must fault with cause link.
@@ -80,3 +80,21 @@ foreach(image wmm_board wmm_qemu)
             $<TARGET_FILE:${image}>)
   set_tests_properties(firmware.symbols.${image} PROPERTIES TIMEOUT 60)
 endforeach()
+
+# Flight-recorder log of a PIL run (issue 5): wmm-sim --pil --log writes the log of 6,001 ticks
+# the firmware computed; wmm-replay re-runs the host core on it and must match bit for bit.
+set(_sim ${WMM_HOST_BUILD_DIR}/host_sim/wmm-sim)
+set(_replay ${WMM_HOST_BUILD_DIR}/host_sim/replay/wmm-replay)
+foreach(law paper pe)
+  add_test(NAME pil.log_replays_bit_identically.${law}
+    COMMAND /bin/sh -c "${_sim} run ${_scenarios}/paper-straight.json --out ${CMAKE_CURRENT_BINARY_DIR}/pil-log-${law} --pil --wheel-law ${law} --firmware $<TARGET_FILE:wmm_qemu> --quiet --log ${CMAKE_CURRENT_BINARY_DIR}/pil-${law}.wmmlog > /dev/null && ${_replay} ${CMAKE_CURRENT_BINARY_DIR}/pil-${law}.wmmlog && ${_replay} summary ${CMAKE_CURRENT_BINARY_DIR}/pil-${law}.wmmlog")
+  set_tests_properties(pil.log_replays_bit_identically.${law} PROPERTIES TIMEOUT 180 LABELS "qemu;pil;replay"
+    PASS_REGULAR_EXPRESSION "PIL run \\(host side\\).*6001 ticks, 17 fields each: outputs match the log bit for bit.*gaps: 0")
+endforeach()
+
+# The board image's USART1 capture is a flight-recorder log: header + one record per tick.
+add_test(NAME firmware.board_capture_is_a_log
+  COMMAND ${_replay} summary ${CMAKE_CURRENT_BINARY_DIR}/board_usart1.bin)
+set_tests_properties(firmware.board_capture_is_a_log PROPERTIES TIMEOUT 30 LABELS "qemu;replay"
+  DEPENDS firmware.board_boots_idle_under_qemu
+  PASS_REGULAR_EXPRESSION "source board|board, wheel law.*ticks: [1-9][0-9]*.*gaps: 0")
