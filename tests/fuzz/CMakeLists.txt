@@ -1,5 +1,5 @@
 # libFuzzer targets (clang, built and run by the test itself so the gcc build is unaffected):
-# the frame decoder and the log reader, each for WMM_FUZZ_SECONDS (default 20) on the seed
+# the frame decoder, the log reader and the scenario loader, each for WMM_FUZZ_SECONDS (default 20) on the seed
 # corpus in tests/fuzz/corpus; the test prints the number of executions. Skips without clang.
 if(NOT TARGET wmm_replay)
   return()
@@ -13,5 +13,9 @@ add_test(NAME fuzz.log_reader
   COMMAND /bin/sh ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh log_reader ${WMM_FUZZ_SECONDS} ${CMAKE_CURRENT_BINARY_DIR}
           ${CMAKE_CURRENT_SOURCE_DIR}/corpus/log "${_inc}" -- ${CMAKE_CURRENT_SOURCE_DIR}/log_reader_fuzz.cpp
           ${CMAKE_SOURCE_DIR}/host_sim/replay/src/log_io.cpp)
-set_tests_properties(fuzz.frame_decoder fuzz.log_reader PROPERTIES TIMEOUT 180 LABELS fuzz
+add_test(NAME fuzz.scenario_loader
+  COMMAND /bin/sh ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh scenario_loader ${WMM_FUZZ_SECONDS} ${CMAKE_CURRENT_BINARY_DIR}
+          ${CMAKE_CURRENT_SOURCE_DIR}/corpus/scenario "${_inc}" -- ${CMAKE_CURRENT_SOURCE_DIR}/scenario_loader_fuzz.cpp
+          ${CMAKE_SOURCE_DIR}/host_sim/src/scenario.cpp)
+set_tests_properties(fuzz.frame_decoder fuzz.log_reader fuzz.scenario_loader PROPERTIES TIMEOUT 180 LABELS fuzz
   PASS_REGULAR_EXPRESSION "executions in|SKIPPED")
