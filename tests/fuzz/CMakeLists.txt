@@ -4,6 +4,9 @@
 if(NOT TARGET wmm_replay)
   return()
 endif()
+if(CMAKE_CXX_FLAGS MATCHES "sanitize")
+  return()  # the fuzz builds carry their own ASan + UBSan; run them once, in the host preset
+endif()
 set(WMM_FUZZ_SECONDS 20 CACHE STRING "seconds each fuzz test runs")
 set(_inc "${CMAKE_SOURCE_DIR}/hal/include;${CMAKE_SOURCE_DIR}/control_core/include;${CMAKE_SOURCE_DIR}/host_sim/include;${CMAKE_SOURCE_DIR}/host_sim/replay/include")
 add_test(NAME fuzz.frame_decoder
