@@ -56,11 +56,17 @@ add_custom_target(wmm_build_rev
 # error under wmm_strict); the largest today is the board's main at 560.
 set(WMM_FRAME_BOUND 1024)
 
-# wmm_firmware_image(name sources...) - an image with size report (flash, static RAM, stack).
+# wmm_firmware_image(name [ID_NAME id] sources...) - an image with size report (flash, static
+# RAM, stack). ID_NAME: the image name in the build id, when `name` would not leave room for the
+# revision in its 24 characters ("<id> <version> <rev>", fw::build_id()).
 function(wmm_firmware_image name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 img "" "ID_NAME" "")
+  if(NOT img_ID_NAME)
+    set(img_ID_NAME ${name})
+  endif()
+  add_executable(${name} ${img_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE wmm_fw)
-  target_compile_definitions(${name} PRIVATE "WMM_IMAGE_NAME=\"${name}\"")
+  target_compile_definitions(${name} PRIVATE "WMM_IMAGE_NAME=\"${img_ID_NAME}\"")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
   add_dependencies(${name} wmm_build_rev)
   target_compile_options(${name} PRIVATE -fstack-usage -fcallgraph-info=su -Wstack-usage=${WMM_FRAME_BOUND})
@@ -86,3 +92,8 @@ endforeach()
 wmm_firmware_image(wmm_qemu qemu/main.cpp)
 target_link_libraries(wmm_qemu PRIVATE wmm_semihost)
 wmm_firmware_image(wmm_board board/main.cpp)
+# The board image with stub sensors and actuators for QEMU (board/stub_sensors.hpp): it tracks,
+# so its USART1 capture is a flight-recorder log with core ticks to replay. Never flashed
+# (tools/flash refuses it); build id "wmm_stub <version> <rev>".
+wmm_firmware_image(wmm_board_stub ID_NAME wmm_stub board/main.cpp)
+target_compile_definitions(wmm_board_stub PRIVATE WMM_BOARD_STUB_SENSORS)

@@ -19,6 +19,9 @@
 #include "wmm/hal/stm32/usart.hpp"
 #include "wmm/wire/log.hpp"
 #include "wmm/hal/stm32/wheel_pwm.hpp"
+#ifdef WMM_BOARD_STUB_SENSORS
+#include "stub_sensors.hpp"
+#endif
 
 extern "C" std::uint32_t wmm_rt_stack_used();
 
@@ -29,6 +32,21 @@ namespace st = hal::stm32;
 
 constexpr std::uint32_t kInnerHz = 1000;  // wheel-speed loop and scheduler resolution
 constexpr std::uint32_t kWatchdogMs = 50;
+
+// The sensor and actuator backends: the board's registers, or (wmm_board_stub, for QEMU)
+// deterministic stand-ins that take the same constructor arguments (stub_sensors.hpp).
+#ifdef WMM_BOARD_STUB_SENSORS
+using SeamBackend = board::StubSeam;
+using JointBackend = board::StubJoints;
+using EncoderBackend = board::StubEncoders;
+using PwmBackend = board::StubPwm;
+#else
+using SeamBackend = hal::LinkSeamSensor<st::Usart<>>;
+using JointBackend = st::PwmServos<>;
+using EncoderBackend = st::QuadratureEncoders<>;
+using PwmBackend = st::HBridgePwm<>;
+#endif
+using Wheels = fw::ClosedLoopWheels<EncoderBackend, PwmBackend>;
 
 // The paper's scenario (control-law.md section 6) until the host sends another config.
 core::Config default_config() {
@@ -46,15 +64,15 @@ core::Config default_config() {
 }
 
 struct BoardHal {
-  hal::LinkSeamSensor<st::Usart<>> seam;
-  st::PwmServos<> joints;
-  fw::ClosedLoopWheels<st::QuadratureEncoders<>, st::HBridgePwm<>> wheels;
+  SeamBackend seam;
+  JointBackend joints;
+  Wheels wheels;
   st::GpioOutput<> torch;
 };
 
 st::ClockResult g_clock;
 st::SysTickTimer<>* g_tick = nullptr;
-fw::ClosedLoopWheels<st::QuadratureEncoders<>, st::HBridgePwm<>>* g_wheels = nullptr;
+Wheels* g_wheels = nullptr;
 
 }  // namespace
 
@@ -78,16 +96,16 @@ int main() {
   host_uart.start(g_clock.apb2_hz, 921'600u);
   seam_uart.start(g_clock.apb1_hz, 460'800u);
 
-  static st::QuadratureEncoders<> encoders(st::block<st::TimRegs>(st::addr::kTim3), st::block<st::TimRegs>(st::addr::kTim4));
-  static st::HBridgePwm<> pwm(st::block<st::TimRegs>(st::addr::kTim1), g_clock.apb2_timer_hz, 20'000u);
+  static EncoderBackend encoders(st::block<st::TimRegs>(st::addr::kTim3), st::block<st::TimRegs>(st::addr::kTim4));
+  static PwmBackend pwm(st::block<st::TimRegs>(st::addr::kTim1), g_clock.apb2_timer_hz, 20'000u);
   encoders.start();
   pwm.start();
   const std::array<st::ServoCalibration, 3> cal{};
   static BoardHal board{
-      hal::LinkSeamSensor<st::Usart<>>(seam_uart, 3),
-      st::PwmServos<>(st::block<st::TimRegs>(st::addr::kTim5), st::block<st::AdcRegs>(st::addr::kAdc1),
-                      g_clock.apb1_timer_hz, cal),
-      fw::ClosedLoopWheels<st::QuadratureEncoders<>, st::HBridgePwm<>>(encoders, pwm, fw::WheelPiConfig{}),
+      SeamBackend(seam_uart, 3),
+      JointBackend(st::block<st::TimRegs>(st::addr::kTim5), st::block<st::AdcRegs>(st::addr::kAdc1),
+                   g_clock.apb1_timer_hz, cal),
+      Wheels(encoders, pwm, fw::WheelPiConfig{}),
       st::GpioOutput<>(st::block<st::GpioRegs>(st::addr::kGpioB), st::pin_of(st::PinRole::torch).pin)};
   board.torch.start();
   board.joints.start();
