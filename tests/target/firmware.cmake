@@ -74,7 +74,7 @@ set_tests_properties(firmware.qemu_link_timeout PROPERTIES TIMEOUT 60 LABELS qem
 
 # Neither firmware image pulls in heap, exception or RTTI machinery, or soft-float helpers
 # (the core's symbol check, on the linked images; the board's inner wheel loop may use the FPU).
-foreach(image wmm_board wmm_qemu)
+foreach(image wmm_board wmm_board_stub wmm_qemu)
   add_test(NAME firmware.symbols.${image}
     COMMAND bash ${CMAKE_SOURCE_DIR}/tests/target/fixed_symbols.sh --allow-vfp ${CMAKE_NM} ${CMAKE_OBJDUMP}
             $<TARGET_FILE:${image}>)
@@ -98,3 +98,23 @@ add_test(NAME firmware.board_capture_is_a_log
 set_tests_properties(firmware.board_capture_is_a_log PROPERTIES TIMEOUT 30 LABELS "qemu;replay"
   DEPENDS firmware.board_boots_idle_under_qemu
   PASS_REGULAR_EXPRESSION "source board|board, wheel law.*ticks: [1-9][0-9]*.*gaps: 0")
+
+# The board build's log replays bit for bit (issue 5): wmm_board_stub (the board image with stub
+# sensors, firmware/board/stub_sensors.hpp) under QEMU for 5 s, started by a config frame on
+# USART1 (the operator path: wmm-wire-gen, 0 sensor frames); its USART1 capture must hold at
+# least 500 core ticks, all matching on the host core, and no gaps (~2,000 on this machine).
+add_test(NAME firmware.board_stub_log_replays_bit_identically
+  COMMAND /bin/sh ${CMAKE_CURRENT_SOURCE_DIR}/board_stub_replay.sh ${WMM_QEMU} $<TARGET_FILE:wmm_board_stub>
+          ${WMM_HOST_BUILD_DIR}/host_sim/pil/wmm-wire-gen ${_replay} ${_scenarios}/paper-straight.json
+          ${CMAKE_CURRENT_BINARY_DIR}/board_stub 5 500)
+set_tests_properties(firmware.board_stub_log_replays_bit_identically PROPERTIES TIMEOUT 60 LABELS "qemu;replay"
+  FIXTURES_SETUP board_stub_log
+  PASS_REGULAR_EXPRESSION "build \"wmm_stub [^\"]*\", board.*board stub log: [0-9]+ core ticks replay bit for bit, 0 gaps")
+
+# The same capture with one LSB of θ̇_d2 changed at tick 300 (tests/replay/tamper.py, CRC
+# recomputed): the replay must name that tick and field and fail.
+add_test(NAME firmware.board_stub_tampered_log_fails
+  COMMAND /bin/sh -c "/usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/replay/tamper.py ${CMAKE_CURRENT_BINARY_DIR}/board_stub/capture.wmmlog ${CMAKE_CURRENT_BINARY_DIR}/board_stub/tampered.wmmlog 300 49 && ${_replay} ${CMAKE_CURRENT_BINARY_DIR}/board_stub/tampered.wmmlog; echo rc=$?")
+set_tests_properties(firmware.board_stub_tampered_log_fails PROPERTIES TIMEOUT 30 LABELS "qemu;replay"
+  FIXTURES_REQUIRED board_stub_log
+  PASS_REGULAR_EXPRESSION "MISMATCH: first diverging tick 300 \\(record at byte offset [0-9]+\\), fields: theta2_dot.*1 of [0-9]+ ticks differ.*rc=1")
