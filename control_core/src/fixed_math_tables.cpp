@@ -3,6 +3,9 @@
 
 namespace wmm::fx::detail {
 
+// C arrays, declared so in wmm/fixed/math.hpp.
+// NOLINTBEGIN(cppcoreguidelines-avoid-c-arrays)
+
 // sin(j·π/512), j = 0..256 (a quarter turn), Q31.
 const std::uint32_t kSinQ31[257] = {
     0, 13176712, 26352928, 39528151, 52701887, 65873638,
@@ -296,4 +299,5 @@ const std::uint16_t kRsqrtSeedQ15[192] = {
     33259, 33192, 33126, 33060, 32994, 32929, 32864, 32800,
 };
 
+// NOLINTEND(cppcoreguidelines-avoid-c-arrays)
 }  // namespace wmm::fx::detail
