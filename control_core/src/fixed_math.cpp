@@ -122,9 +122,9 @@ std::int32_t atan2_q28(std::int32_t y, std::int32_t x) {
   const auto knot = static_cast<std::uint32_t>((t + (1u << 23)) >> 24);
   const auto delta = static_cast<std::int32_t>(static_cast<std::int64_t>(t) - (std::int64_t{knot} << 24));  // Q32
   std::int32_t h = kAtanD3Q30[knot];
-  h = kAtanD2Q30[knot] + static_cast<std::int32_t>((std::int64_t{delta} * h) >> 32);
-  h = kAtanD1Q30[knot] + static_cast<std::int32_t>((std::int64_t{delta} * h) >> 32);
-  std::int64_t a = kAtanQ31[knot] + ((std::int64_t{delta} * h + (std::int64_t{1} << 30)) >> 31);  // Q31
+  h = kAtanD2Q30[knot] + static_cast<std::int32_t>((static_cast<std::int64_t>(delta) * h) >> 32);
+  h = kAtanD1Q30[knot] + static_cast<std::int32_t>((static_cast<std::int64_t>(delta) * h) >> 32);
+  std::int64_t a = kAtanQ31[knot] + ((static_cast<std::int64_t>(delta) * h + (std::int64_t{1} << 30)) >> 31);  // Q31
   if (swap) a = kPi2Q31 - a;
   if (x < 0) a = kPiQ31 - a;
   if (y < 0) a = -a;

@@ -208,6 +208,7 @@ template <class R, int Fa, class Ua, int Fb, class Ub>
   // Round half away from zero on the magnitudes, then restore the sign.
   const std::uint64_t un = n < 0 ? ~static_cast<std::uint64_t>(n) + 1u : static_cast<std::uint64_t>(n);
   const std::uint64_t ud = d < 0 ? ~static_cast<std::uint64_t>(d) + 1u : static_cast<std::uint64_t>(d);
+  // cppcheck-suppress zerodivcond ; ud != 0: b.raw() == 0 returned above (cppcheck loses it through raw())
   const std::uint64_t q = (un + ud / 2u) / ud;
   const bool negative = (n < 0) != (d < 0);
   if (q > (negative ? std::uint64_t{1} << 31 : std::uint64_t{INT32_MAX})) {

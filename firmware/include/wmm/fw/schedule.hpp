@@ -28,7 +28,8 @@ constexpr std::uint32_t whole_scheduler_ticks(core::Period t, std::uint32_t sche
   const std::int64_t scaled = raw * std::int64_t{scheduler_hz};  // n · 2^30 if whole
   const std::int64_t n = (scaled + (std::int64_t{1} << 29)) >> 30;
   const std::int64_t off = scaled - (n << 30);
-  if (n < 1 || (off < 0 ? -off : off) > std::int64_t{scheduler_hz}) return 0;  // more than 1 LSB off
+  const std::int64_t off_mag = off < 0 ? -off : off;
+  if (n < 1 || off_mag > std::int64_t{scheduler_hz}) return 0;  // more than 1 LSB off
   return n > INT32_MAX ? 0u : static_cast<std::uint32_t>(n);
 }
 

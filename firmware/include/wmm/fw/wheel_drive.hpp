@@ -26,16 +26,16 @@ class ClosedLoopWheels {
 
   // Inner loop period: encoders → PI → duty, or brake.
   void inner_step() {
-    const std::array<std::int32_t, 2> counts = enc_.read();
-    last_counts_[0] = counts[0];
-    last_counts_[1] = counts[1];
+    const std::array<std::int32_t, 2> now = enc_.read();
+    last_counts_[0] = now[0];
+    last_counts_[1] = now[1];
     started_ = true;
     for (std::size_t i = 0; i < 2; ++i) {
       if (braked_) {
         pi_[i].reset();
         pwm_.brake(i);
       } else {
-        pwm_.set_duty(i, pi_[i].update(setpoint_[i], counts[i]));
+        pwm_.set_duty(i, pi_[i].update(setpoint_[i], now[i]));
       }
     }
   }
@@ -47,7 +47,7 @@ class ClosedLoopWheels {
   std::array<float, 2> setpoint_{};
   volatile bool braked_ = true;
   bool started_ = false;
-  volatile std::int32_t last_counts_[2] = {0, 0};
+  std::array<volatile std::int32_t, 2> last_counts_{0, 0};
 };
 
 }  // namespace wmm::fw

@@ -143,19 +143,19 @@ class SequenceCheck {
  public:
   // Classifies seq; after a gap, expects the successor of seq (the stream goes on from there).
   constexpr SeqVerdict accept(std::uint16_t seq) {
-    const std::uint16_t expected = next_;
-    if (seq == expected) {
+    const std::uint16_t want = next_;
+    if (seq == want) {
       next_ = static_cast<std::uint16_t>(seq + 1u);
       started_ = true;
       return SeqVerdict::in_order;
     }
-    if (started_ && seq == static_cast<std::uint16_t>(expected - 1u)) {
+    if (started_ && seq == static_cast<std::uint16_t>(want - 1u)) {
       ++duplicates_;
       return SeqVerdict::duplicate;
     }
-    lost_ += static_cast<std::uint16_t>(seq - expected);
+    lost_ += static_cast<std::uint16_t>(seq - want);
     ++gaps_;
-    last_expected_ = expected;
+    last_expected_ = want;
     next_ = static_cast<std::uint16_t>(seq + 1u);
     started_ = true;
     return SeqVerdict::gap;

@@ -17,6 +17,7 @@ struct ClockResult {
 
 namespace rcc_bits {
 constexpr std::uint32_t kCrHseOn = 1u << 16, kCrHseRdy = 1u << 17, kCrPllOn = 1u << 24, kCrPllRdy = 1u << 25;
+// cppcheck-suppress badBitmaskCheck ; (0u << 16) spells out the PLLP field (0 = /2)
 constexpr std::uint32_t kPllcfgr = 8u | (336u << 6) | (0u << 16) | (1u << 22) | (7u << 24);  // M8 N336 P2 HSE Q7
 constexpr std::uint32_t kCfgrPpre1Div4 = 5u << 10, kCfgrPpre2Div2 = 4u << 13;
 constexpr std::uint32_t kCfgrSwPll = 2u, kCfgrSwsMask = 3u << 2, kCfgrSwsPll = 2u << 2;
