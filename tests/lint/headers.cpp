@@ -1,6 +1,7 @@
 // Lint-only TU (never linked): the hal and firmware headers are header-only templates used by
 // the images (ARM) and by the tests (not linted), so clang-tidy and cppcheck see them here,
-// instantiated with the backends the board and QEMU images use.
+// instantiated with the backends the board and QEMU images use. tools/lint fails if a header
+// under hal/include or firmware/include is missing from this list.
 #include "wmm/fw/build_id.hpp"
 #include "wmm/fw/control_app.hpp"
 #include "wmm/fw/link_watch.hpp"
