@@ -30,7 +30,7 @@ else()
     add_executable(${image} tick_bench.cpp)
     target_compile_definitions(${image} PRIVATE WMM_BENCH_VARIANT=${number} WMM_BENCH_INPUTS="${_paper_recording}")
     target_include_directories(${image} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(${image} PRIVATE wmm_core wmm_semihost m)
+    target_link_libraries(${image} PRIVATE wmm_core wmm_hal wmm_semihost m)
     wmm_arm_image(${image})
     # Runs to the end (both laws over the whole recording); the figures are tools/bench's.
     wmm_add_qemu_test(NAME bench.tick_${name} IMAGE ${image} TIMEOUT 300)

@@ -29,7 +29,7 @@ endforeach()
 
 # Instructions per step() (printed; label bench, passes when it runs to the end).
 add_executable(target_core_bench ${CMAKE_CURRENT_LIST_DIR}/core_bench.cpp)
-target_link_libraries(target_core_bench PRIVATE wmm_core wmm_semihost)
+target_link_libraries(target_core_bench PRIVATE wmm_core wmm_hal wmm_semihost)
 wmm_strict(target_core_bench)
 wmm_arm_image(target_core_bench)
 wmm_add_qemu_test(NAME target.core_bench IMAGE target_core_bench TIMEOUT 60)

@@ -5,25 +5,20 @@
 #include <cstdint>
 
 #include "semihosting.hpp"
+#include "wmm/hal/stm32/timing.hpp"
 #include "wmm/core/controller.hpp"
 
 namespace {
 
 using namespace wmm::core;
 
-// STM32F405 TIM2; QEMU does not model RCC, so there is no clock to enable or wait for.
-volatile std::uint32_t& reg(std::uint32_t offset) {
-  return *reinterpret_cast<volatile std::uint32_t*>(0x40000000u + offset);
+// TIM2 counts instructions under QEMU -icount shift=0 (the HAL's counter; QEMU has no RCC to set up).
+wmm::hal::stm32::TimerCycleCounter<> tim2() {
+  namespace st = wmm::hal::stm32;
+  return st::TimerCycleCounter<>(st::block<st::TimRegs>(st::addr::kTim2));
 }
-void timer_start() {
-  reg(0x00) = 0;            // CR1: stop
-  reg(0x28) = 0;            // PSC: count every clock
-  reg(0x2C) = 0xFFFFFFFFu;  // ARR: full 32-bit range
-  reg(0x14) = 1;            // EGR.UG: load PSC/ARR
-  reg(0x24) = 0;            // CNT
-  reg(0x00) = 1;            // CR1.CEN
-}
-std::uint32_t now() { return reg(0x24); }
+void timer_start() { tim2().start(); }
+inline std::uint32_t now() { return tim2().now(); }
 
 constexpr int kTicks = 501;
 std::array<std::uint32_t, kTicks> g_counts{};

@@ -30,7 +30,7 @@ wmm_add_identity_test(NAME target.fixed_identity IMAGE target_fixed_identity
 
 # 3. Instructions per call (TIM2 under -icount shift=0); prints a table, passes if it runs.
 add_executable(target_fixed_bench fixed_bench.cpp)
-target_link_libraries(target_fixed_bench PRIVATE wmm_core wmm_semihost)
+target_link_libraries(target_fixed_bench PRIVATE wmm_core wmm_hal wmm_semihost)
 wmm_strict(target_fixed_bench)
 wmm_arm_image(target_fixed_bench)
 wmm_add_qemu_test(NAME target.fixed_bench IMAGE target_fixed_bench TIMEOUT 60)
