@@ -2,6 +2,7 @@
 // the main loop runs the application tick and sends its actuator frame as telemetry on USART1
 // (which also accepts a new config while not tracking). The seam tracker talks on USART2.
 #include "wmm/core/controller.hpp"
+#include "wmm/core/paper_config.hpp"
 #include "wmm/fw/build_id.hpp"
 #include "wmm/fw/control_app.hpp"
 #include "wmm/fw/operator.hpp"
@@ -48,20 +49,6 @@ using PwmBackend = st::HBridgePwm<>;
 #endif
 using Wheels = fw::ClosedLoopWheels<EncoderBackend, PwmBackend>;
 
-// The paper's scenario (control-law.md section 6) until the host sends another config.
-core::Config default_config() {
-  core::Config c;
-  c.period = core::Period::from(0.01);
-  c.k14 = {core::Gain::from(1.4), core::Gain::from(1.5), core::Gain::from(1.7), core::Gain::from(1.6)};
-  c.k5 = core::CurvatureGain::from(65.0);
-  c.k6 = core::AngleGain::from(1.25);
-  c.gamma = {core::Gamma::from(0.265), core::Gamma::from(0.1875), core::Gamma::from(0.1635)};
-  c.gamma_p = {core::GammaP::from(4640.0), core::GammaP::from(12.4)};
-  c.initial.links = {core::Length::from(0.195), core::Length::from(0.195), core::Length::from(0.195)};
-  c.initial.a1 = core::InvLength::from(1.0 / 0.027);
-  c.initial.a2 = core::Ratio::from(0.11 / 0.027);
-  return c;
-}
 
 struct BoardHal {
   SeamBackend seam;
@@ -118,7 +105,7 @@ int main() {
   limits.auto_start = false;  // the operator starts the weld (a config frame re-arms)
   limits.arm_ticks = 50;      // 0.5 s of valid sensors before tracking may start
   static fw::ControlApp<BoardHal> app(board, limits);
-  core::Config config = default_config();
+  core::Config config = core::paper_config();  // until the host sends another config
   app.configure(config);
 
   fw::PeriodicSchedule schedule({kInnerHz, g_clock.sysclk_hz, kWatchdogMs});

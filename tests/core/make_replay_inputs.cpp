@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const Config cfg = test::paper_config(WheelLaw::paper);
+    const Config cfg = paper_config(WheelLaw::paper);
     std::vector<unsigned char> bytes;
     for (const std::int32_t w : record::header(static_cast<std::uint32_t>(ticks))) append(bytes, w);
     for (const std::int32_t w : record::encode(cfg)) append(bytes, w);

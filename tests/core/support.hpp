@@ -1,11 +1,12 @@
 #pragma once
-// Test helpers: the paper's configuration (section 6) and conversions between the core's
+// Test helpers: conversions between the core's
 // fixed-point structs and the double reference.
 #include <cstdint>
 #include <random>
 
 #include "reference.hpp"
 #include "wmm/core/controller.hpp"
+#include "wmm/core/paper_config.hpp"
 #include "wmm/sim/quantize.hpp"
 
 namespace wmm::core::test {
@@ -13,20 +14,6 @@ namespace wmm::core::test {
 using sim::to_double;
 using sim::to_fixed;
 
-inline Config paper_config(WheelLaw law = WheelLaw::paper) {
-  Config c;
-  c.period = Period::from(0.01);
-  c.k14 = {Gain::from(1.4), Gain::from(1.5), Gain::from(1.7), Gain::from(1.6)};
-  c.k5 = CurvatureGain::from(65.0);
-  c.k6 = AngleGain::from(1.25);
-  c.gamma = {Gamma::from(0.265), Gamma::from(0.1875), Gamma::from(0.1635)};
-  c.gamma_p = {GammaP::from(4640.0), GammaP::from(12.4)};
-  c.wheel_law = law;
-  c.initial.links = {Length::from(0.195), Length::from(0.195), Length::from(0.195)};
-  c.initial.a1 = InvLength::from(1.0 / 0.027);
-  c.initial.a2 = Ratio::from(0.11 / 0.027);
-  return c;
-}
 
 // The double reference sees exactly the values the fixed-point words stand for.
 inline ref::Gains gains_of(const Config& c) {

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "wmm/core/paper_config.hpp"
 #include "wmm/fw/control_app.hpp"
 #include "wmm/fw/tick_monitor.hpp"
 
@@ -172,16 +173,7 @@ TEST_F(App, LinkFaultLatchesFault) {
 // With the real core: the frame holds exactly the words Controller::step returns.
 TEST(AppWithCore, FrameWordsEqualTheCoresOutputs) {
   FakeHal hal;
-  core::Config c;
-  c.period = core::Period::from(0.01);
-  c.k14 = {core::Gain::from(1.4), core::Gain::from(1.5), core::Gain::from(1.7), core::Gain::from(1.6)};
-  c.k5 = core::CurvatureGain::from(65.0);
-  c.k6 = core::AngleGain::from(1.25);
-  c.gamma = {core::Gamma::from(0.265), core::Gamma::from(0.1875), core::Gamma::from(0.1635)};
-  c.gamma_p = {core::GammaP::from(4640.0), core::GammaP::from(12.4)};
-  c.initial.links = {core::Length::from(0.195), core::Length::from(0.195), core::Length::from(0.195)};
-  c.initial.a1 = core::InvLength::from(1.0 / 0.027);
-  c.initial.a2 = core::Ratio::from(0.11 / 0.027);
+  const core::Config c = core::paper_config();
   ASSERT_EQ(core::validate(c), core::ConfigError::kOk);
   fw::ControlApp<FakeHal> app(hal, {});
   app.configure(c);

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "wmm/core/controller.hpp"
+#include "wmm/core/paper_config.hpp"
 #include "wmm/replay/log_io.hpp"
 #include "wmm/replay/replay.hpp"
 #include "wmm/sim/quantize.hpp"
@@ -17,24 +18,6 @@ namespace rp = wmm::replay;
 
 namespace {
 
-core::Config paper_config() {
-  core::Config c;
-  c.period = core::Period::from(0.01);
-  c.k14 = {core::Gain::from(1.4), core::Gain::from(1.5), core::Gain::from(1.7), core::Gain::from(1.6)};
-  c.k5 = core::CurvatureGain::from(65.0);
-  c.k6 = core::AngleGain::from(1.25);
-  c.gamma = {core::Gamma::from(0.265), core::Gamma::from(0.1875), core::Gamma::from(0.1635)};
-  c.gamma_p = {core::GammaP::from(4640.0), core::GammaP::from(12.4)};
-  c.pe.tau = core::TimeConstant::from(0.5);
-  c.pe.v_n = core::Speed::from(0.0075);
-  c.pe.lambda = core::Gain::from(5.0);
-  c.pe.lo = core::Bound::from(0.7);
-  c.pe.hi = core::Bound::from(1.4);
-  c.initial.links = {core::Length::from(0.195), core::Length::from(0.195), core::Length::from(0.195)};
-  c.initial.a1 = core::InvLength::from(1.0 / 0.027);
-  c.initial.a2 = core::Ratio::from(0.11 / 0.027);
-  return c;
-}
 
 // A log as a controller run writes it: n ticks of smooth inputs near home.
 struct LoggedRun {
@@ -42,7 +25,7 @@ struct LoggedRun {
   std::vector<w::LogRecord> records;
 };
 
-LoggedRun make_run(std::size_t n, const core::Config& c = paper_config()) {
+LoggedRun make_run(std::size_t n, const core::Config& c = core::paper_config()) {
   LoggedRun run;
   run.header.config = c;
   run.header.source = w::LogSource::host_sim;
@@ -99,7 +82,7 @@ TEST(Replay, ChangedGainGivesADifferentTrace) {
   const rp::ReplayResult r = rp::run_replay(c, o);
   ASSERT_TRUE(r.first_mismatch);
   EXPECT_GT(r.mismatched_ticks, 150u);
-  core::Config cfg = paper_config();
+  core::Config cfg = core::paper_config();
   EXPECT_THROW(rp::apply_setting(cfg, "k9=1"), std::invalid_argument);
   EXPECT_THROW(rp::apply_setting(cfg, "k1=abc"), std::invalid_argument);
   rp::apply_setting(cfg, "r=0.025");
