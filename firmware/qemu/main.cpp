@@ -6,14 +6,7 @@
 #include <cstring>
 
 #include "semihosting.hpp"
-#include "wmm/core/controller.hpp"
-#include "wmm/fw/build_id.hpp"
-#include "wmm/fw/control_app.hpp"
-#include "wmm/fw/link_watch.hpp"
-#include "wmm/fw/operator.hpp"
-#include "wmm/fw/reports.hpp"
-#include "wmm/fw/tick_monitor.hpp"
-#include "wmm/hal/link/host_link.hpp"
+#include "wmm/fw/lockstep_node.hpp"
 #include "wmm/hal/link/semihost_serial.hpp"
 #include "wmm/hal/stm32/timing.hpp"
 #include "wmm/hal/stm32/usart.hpp"
@@ -23,80 +16,12 @@ namespace {
 using namespace wmm;
 namespace st = hal::stm32;
 
-constexpr std::uint32_t kStatusEvery = 100;        // ticks between Status frames
-constexpr std::uint32_t kTim2Hz = 1'000'000'000u;  // QEMU's STM32 timers count at 1 GHz virtual
-
 template <class Serial>
 [[noreturn]] void serve(Serial& serial, st::TimerCycleCounter<>& cycles) {
-  static hal::HostLink<Serial> link(serial);
-  static hal::FrameHal hal(link.sensor());
-  fw::SupervisorLimits limits;
-  limits.auto_start = true;  // the host's scenario starts at tick 0
-  static fw::ControlApp<hal::FrameHal> app(hal, limits);
-  fw::TickMonitor monitor(fw::TickTiming{});  // lockstep: the host paces the ticks
-
-  wire::Hello hello{fw::build_id(), 0, 0};
-  link.send(hello);  // the receiver is on: the host may talk now
-
-  std::uint32_t ticks = 0;
-  fw::EventReports events;
-  fw::OperatorRequests operator_requests;  // stop/clear commands (start is automatic here)
-  fw::LinkWatch watch;                     // no frame for kLinkTimeoutPeriods while tracking: link fault
-  bool timed_out = false;
-
-  // One control tick on the newest sensor frame; a timeout tick reuses the last one (its
-  // readings are only held, never driven: the supervisor goes to fault first).
-  auto run_tick = [&](std::uint32_t tick_no) {
-    monitor.tick_started(cycles.now());
-    fw::TickStatus status;
-    operator_requests.apply(status);
-    status.link_fault = link.fault() || timed_out;
-    status.overrun_fault = monitor.fault();
-    const wire::ActuatorFrame& f = app.tick(tick_no, status, status.link_fault ? wire::kFwLinkError : 0u);
-    monitor.tick_finished(cycles.now());
-    if (monitor.overrun_last_tick()) app.add_fw_flags(wire::kFwOverrun);  // never in lockstep
-    operator_requests.after_tick(app.supervisor().state());
-    events.after_tick(monitor, app.supervisor(), [&](const wire::ErrorReport& e) { link.send(e); });
-    link.send(f);
-    if (++ticks % kStatusEvery == 0u) {
-      const wire::DecodeErrors& e = link.errors();
-      std::uint32_t uart_overruns = 0;
-      if constexpr (requires { serial.overruns(); }) uart_overruns = serial.overruns();
-      link.send(wire::Status{ticks, wmm_rt_stack_used(), monitor.worst_duration(), monitor.overruns(),
-                             e.total() + link.sequence().gaps() + link.sequence().duplicates(), kTim2Hz, 0,
-                             uart_overruns});
-    }
-  };
-
-  for (;;) {
-    const hal::LinkEvent event = link.poll();
-    switch (event) {
-      case hal::LinkEvent::config: {
-        const core::ConfigError err = core::validate(link.config());
-        if (err != core::ConfigError::kOk) {
-          link.send(wire::ErrorReport{wire::ErrorCode::bad_config, 0, 0, static_cast<std::uint32_t>(err)});
-          break;
-        }
-        app.configure(link.config());
-        watch.set_limit(fw::timeout_counts(link.config().period, kTim2Hz, fw::kLinkTimeoutPeriods));
-        hello.configured = 1;
-        hello.state = static_cast<std::uint8_t>(app.supervisor().state());
-        link.send(hello);
-        break;
-      }
-      case hal::LinkEvent::command: operator_requests.on_command(link.command().code); break;
-      case hal::LinkEvent::sensor: run_tick(link.sensor().tick); break;
-      case hal::LinkEvent::none: break;
-    }
-    // Quiet time counts only while tracking and from the last frame.
-    const std::uint32_t now = cycles.now();
-    if (event != hal::LinkEvent::none || app.supervisor().state() != fw::State::tracking) {
-      watch.restart(now);
-    } else if (!timed_out && watch.expired(now)) {
-      timed_out = true;
-      run_tick(link.sensor().tick + 1u);  // → fault (cause link), ErrorReport fault, torch off
-    }
-  }
+  static fw::LockstepNode<Serial, st::TimerCycleCounter<>, std::uint32_t (*)()> node(serial, cycles,
+                                                                                      &wmm_rt_stack_used);
+  node.hello();
+  for (;;) node.poll();
 }
 
 // USART1 that sleeps in WFI while no byte is there, instead of spinning on SR: under QEMU the
