@@ -25,6 +25,10 @@ const char* to_string(Cause c) {
     case Cause::overrun: return "overrun";
     case Cause::link: return "link";
     case Cause::stop_request: return "stop_request";
+    case Cause::seam_range: return "seam_range";
+    case Cause::reach: return "reach";
+    case Cause::servo: return "servo";
+    case Cause::estimate: return "estimate";
   }
   return "?";
 }
@@ -36,12 +40,14 @@ void Supervisor::enter(State s, Cause c) {
   armed_for_ = 0;
   saturated_run_ = 0;
   singular_run_ = 0;
+  seam_run_ = reach_run_ = following_run_ = 0;
 }
 
 void Supervisor::reset() {
   state_ = State::boot;
   cause_ = Cause::none;
   armed_for_ = saturated_run_ = singular_run_ = 0;
+  seam_run_ = reach_run_ = following_run_ = 0;
   counts_ = {};
   transitions_ = 0;
 }
@@ -64,10 +70,7 @@ Command Supervisor::begin_tick(const TickStatus& s) {
       ++armed_for_;
     }
   }
-  if (state_ == State::tracking) {
-    if (s.stop_request) enter(State::safe_stop, Cause::stop_request);
-    else if (!sensors_ok(s)) enter(State::safe_stop, Cause::sensor_invalid);
-  }
+  if (state_ == State::tracking) track(s);
 
   Command c;
   c.step_controller = state_ == State::tracking;
@@ -76,7 +79,31 @@ Command Supervisor::begin_tick(const TickStatus& s) {
   return c;
 }
 
-void Supervisor::end_tick(std::uint32_t f) {
+// Counts a run of bad ticks; true once it exceeds limit.
+bool Supervisor::count(std::uint16_t& run, bool bad, std::uint16_t limit) {
+  run = bad ? static_cast<std::uint16_t>(run == UINT16_MAX ? run : run + 1u) : 0u;
+  return run > limit;
+}
+
+void Supervisor::track(const TickStatus& s) {
+  constexpr std::uint8_t kSeamBit = 0x01;  // wire::kValidSeam
+  const std::uint8_t others = limits_.required_valid & static_cast<std::uint8_t>(~kSeamBit);
+  const bool seam_needed = (limits_.required_valid & kSeamBit) != 0u;
+  const bool seam_valid = !seam_needed || (s.sensor_valid & kSeamBit) != 0u;
+  if (s.stop_request) {
+    enter(State::safe_stop, Cause::stop_request);
+  } else if ((s.sensor_valid & others) != others) {
+    enter(State::safe_stop, Cause::sensor_invalid);  // joints or encoders: no ride-through
+  } else if (count(seam_run_, !seam_valid || !s.seam_in_range, limits_.seam_grace_ticks)) {
+    enter(State::safe_stop, seam_valid ? Cause::seam_range : Cause::sensor_invalid);
+  } else if (count(reach_run_, !s.arm_in_reach, limits_.max_reach_ticks)) {
+    enter(State::safe_stop, Cause::reach);
+  } else if (count(following_run_, !s.servos_following, limits_.max_following_ticks)) {
+    enter(State::safe_stop, Cause::servo);
+  }
+}
+
+void Supervisor::end_tick(std::uint32_t f, bool estimates_in_bounds) {
   auto bump = [](std::uint32_t& n) {
     if (n != UINT32_MAX) ++n;
   };
@@ -91,7 +118,8 @@ void Supervisor::end_tick(std::uint32_t f) {
   // saturation or singularity means the set-points are no longer the law's: stop.
   saturated_run_ = (f & core::kFlagSaturated) != 0u ? static_cast<std::uint16_t>(saturated_run_ + 1u) : 0u;
   singular_run_ = (f & core::kFlagSingularityGuard) != 0u ? static_cast<std::uint16_t>(singular_run_ + 1u) : 0u;
-  if (saturated_run_ > limits_.max_saturated_ticks) enter(State::safe_stop, Cause::saturation);
+  if (!estimates_in_bounds) enter(State::safe_stop, Cause::estimate);
+  else if (saturated_run_ > limits_.max_saturated_ticks) enter(State::safe_stop, Cause::saturation);
   else if (singular_run_ > limits_.max_singular_ticks) enter(State::safe_stop, Cause::singularity);
 }
 

@@ -55,6 +55,7 @@ static_assert(hal::SeamSensor<FakeSeam> && hal::JointServos<FakeJoints> && hal::
 struct ScriptedController {
   static inline std::vector<core::Inputs> seen;
   static inline std::uint32_t flags = 0;
+  static inline std::array<core::Length, 3> links{core::Length::from(0.2), core::Length::from(0.2), core::Length::from(0.2)};
   explicit ScriptedController(const core::Config&) {}
   core::Outputs step(const core::Inputs& in) {
     seen.push_back(in);
@@ -64,7 +65,9 @@ struct ScriptedController {
     o.omega_lw = core::WheelRate::from(-3.0);
     o.v_P = core::Speed::from(0.01);
     o.e4 = core::Length::from_raw(11);
+    o.used.links = links;
     o.used.a1 = core::InvLength::from(40.0);
+    o.used.a2 = core::Ratio::from(4.0);
     o.flags = flags;
     o.saturations = flags != 0 ? 1u : 0u;
     return o;
@@ -82,6 +85,7 @@ class App : public ::testing::Test {
   void SetUp() override {
     ScriptedController::seen.clear();
     ScriptedController::flags = 0;
+    ScriptedController::links = {core::Length::from(0.2), core::Length::from(0.2), core::Length::from(0.2)};
   }
   FakeHal hal_;
 };
@@ -134,15 +138,77 @@ TEST_F(App, SeamLossSafeStopsWheelsBrakedServosHoldingTorchOff) {
   fw::ControlApp<FakeHal, ScriptedController> app(hal_, {});
   app.configure(config());
   app.tick(0, {}, 0);
+  const hal::SeamSample good = hal_.seam.s;
   hal_.seam.s.valid = false;
-  const w::ActuatorFrame f = app.tick(1, {}, 0);
+  hal_.seam.s.e1 = core::SeamError::from(0.02);  // what a lost sensor might still show
+  // Ridden through for seam_grace_ticks on the last good reading...
+  for (std::uint32_t k = 1; k <= 5; ++k) {
+    const w::ActuatorFrame f = app.tick(k, {}, 0);
+    EXPECT_EQ(f.state, static_cast<std::uint8_t>(fw::State::tracking)) << k;
+    EXPECT_NE(f.fw_flags & w::kFwSensorInvalid, 0u);
+    EXPECT_EQ(ScriptedController::seen.back().e1, good.e1) << k;
+  }
+  // ...then stopped.
+  const w::ActuatorFrame f = app.tick(6, {}, 0);
   EXPECT_EQ(f.state, static_cast<std::uint8_t>(fw::State::safe_stop));
-  EXPECT_EQ(ScriptedController::seen.size(), 1u);  // not stepped on a bad reading
+  EXPECT_EQ(app.supervisor().cause(), fw::Cause::sensor_invalid);
+  EXPECT_EQ(ScriptedController::seen.size(), 6u);  // not stepped on tick 6
   EXPECT_EQ(hal_.wheels.brakes, 1);
   EXPECT_FALSE(hal_.torch.history.back());
   EXPECT_EQ(hal_.joints.rates.back(), (std::array<core::Rate, 3>{}));
   EXPECT_NE(f.fw_flags & w::kFwSensorInvalid, 0u);
   EXPECT_EQ(f.omega_rw, 0);
+}
+
+TEST_F(App, SeamOutOfRangeIsRiddenThroughThenStops) {
+  fw::ControlApp<FakeHal, ScriptedController> app(hal_, {});
+  app.configure(config());
+  app.tick(0, {}, 0);
+  hal_.seam.s.v_R = core::Speed::from(-0.001);  // backwards: outside the envelope
+  for (std::uint32_t k = 1; k <= 5; ++k) EXPECT_EQ(app.tick(k, {}, 0).state, static_cast<std::uint8_t>(fw::State::tracking));
+  EXPECT_EQ(ScriptedController::seen.back().v_R, core::Speed::from(0.0075));  // the held reading
+  EXPECT_EQ(app.tick(6, {}, 0).state, static_cast<std::uint8_t>(fw::State::safe_stop));
+  EXPECT_EQ(app.supervisor().cause(), fw::Cause::seam_range);
+}
+
+TEST_F(App, JointLossStopsAtOnce) {
+  fw::ControlApp<FakeHal, ScriptedController> app(hal_, {});
+  app.configure(config());
+  app.tick(0, {}, 0);
+  hal_.joints.r.valid = false;
+  EXPECT_EQ(app.tick(1, {}, 0).state, static_cast<std::uint8_t>(fw::State::safe_stop));
+  EXPECT_EQ(app.supervisor().cause(), fw::Cause::sensor_invalid);
+}
+
+TEST_F(App, ArmOutOfReachStops) {
+  fw::ControlApp<FakeHal, ScriptedController> app(hal_, {});
+  app.configure(config());
+  hal_.joints.r.theta[1] = core::Angle::from(-1.5708 + 0.31);  // θ2 0.31 rad from home
+  for (std::uint32_t k = 0; k < 2; ++k) EXPECT_EQ(app.tick(k, {}, 0).state, static_cast<std::uint8_t>(fw::State::tracking));
+  EXPECT_EQ(app.tick(2, {}, 0).state, static_cast<std::uint8_t>(fw::State::safe_stop));
+  EXPECT_EQ(app.supervisor().cause(), fw::Cause::reach);
+}
+
+TEST_F(App, ServoNotFollowingStops) {
+  fw::ControlApp<FakeHal, ScriptedController> app(hal_, {});
+  app.configure(config());
+  // The joints never move while the law asks 0.5, −0.25, 1 rad/s: θd runs 10 mrad/tick ahead on joint 3.
+  std::uint32_t k = 0;
+  while (app.tick(k, {}, 0).state == static_cast<std::uint8_t>(fw::State::tracking) && k < 100) ++k;
+  EXPECT_EQ(app.supervisor().cause(), fw::Cause::servo);
+  // Joint 3's target passes 0.02 rad after 2 ticks; 11 ticks of that make the stop.
+  EXPECT_EQ(k, 12u);
+}
+
+TEST_F(App, EstimateOutOfBoundsStopsOnThatTick) {
+  fw::ControlApp<FakeHal, ScriptedController> app(hal_, {});
+  app.configure(config());
+  EXPECT_EQ(app.tick(0, {}, 0).state, static_cast<std::uint8_t>(fw::State::tracking));
+  ScriptedController::links[2] = core::Length::from(0.27);  // above the 0.26 m bound
+  const w::ActuatorFrame f = app.tick(1, {}, 0);
+  EXPECT_EQ(f.state, static_cast<std::uint8_t>(fw::State::safe_stop));
+  EXPECT_EQ(app.supervisor().cause(), fw::Cause::estimate);
+  EXPECT_EQ(f.theta_dot[0], 0);  // nothing driven on the estimate it refused
 }
 
 TEST_F(App, PersistentSaturationStopsOnTheTickItIsDetected) {

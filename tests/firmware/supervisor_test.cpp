@@ -83,11 +83,79 @@ TEST(Supervisor, ArmedFallsBackToIdleOnSensorLoss) {
   EXPECT_EQ(s.state(), State::idle);
 }
 
-TEST(Supervisor, TrackingSafeStopsOnSensorLossAndStaysUntilCleared) {
+TEST(Supervisor, TrackingRidesThroughSeamLossForTheGraceThenStops) {
   Supervisor s;
   s.begin_tick(ok());
   TickStatus lost = ok();
   lost.sensor_valid = w::kValidJoints | w::kValidEncoders;
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_TRUE(s.begin_tick(lost).drive) << k;
+    EXPECT_TRUE(s.riding_through());
+  }
+  s.begin_tick(ok());  // back in time: the grace starts again
+  EXPECT_FALSE(s.riding_through());
+  for (int k = 0; k < 5; ++k) s.begin_tick(lost);
+  EXPECT_EQ(s.state(), State::tracking);
+  EXPECT_FALSE(s.begin_tick(lost).drive);
+  EXPECT_EQ(s.state(), State::safe_stop);
+  EXPECT_EQ(s.cause(), Cause::sensor_invalid);
+}
+
+TEST(Supervisor, SeamOutOfRangeNamesItsCause) {
+  Supervisor s;
+  s.begin_tick(ok());
+  TickStatus bad = ok();
+  bad.seam_in_range = false;
+  for (int k = 0; k < 6; ++k) s.begin_tick(bad);
+  EXPECT_EQ(s.state(), State::safe_stop);
+  EXPECT_EQ(s.cause(), Cause::seam_range);
+}
+
+TEST(Supervisor, SeamOutOfRangeKeepsItFromArming) {
+  Supervisor s(manual(0));
+  TickStatus bad = ok();
+  bad.seam_in_range = false;
+  bad.start_request = true;
+  s.begin_tick(bad);
+  EXPECT_EQ(s.state(), State::idle);
+}
+
+TEST(Supervisor, ReachAndFollowingCountTheirTicks) {
+  Supervisor a;
+  TickStatus out = ok();
+  out.arm_in_reach = false;
+  a.begin_tick(out);
+  a.begin_tick(out);
+  EXPECT_EQ(a.state(), State::tracking);  // 2 ticks out of reach are tolerated
+  a.begin_tick(out);
+  EXPECT_EQ(a.state(), State::safe_stop);
+  EXPECT_EQ(a.cause(), Cause::reach);
+
+  Supervisor b;
+  TickStatus lag = ok();
+  lag.servos_following = false;
+  for (int k = 0; k < 10; ++k) b.begin_tick(lag);
+  EXPECT_EQ(b.state(), State::tracking);
+  b.begin_tick(lag);
+  EXPECT_EQ(b.state(), State::safe_stop);
+  EXPECT_EQ(b.cause(), Cause::servo);
+}
+
+TEST(Supervisor, EstimateOutOfBoundsStopsAtOnce) {
+  Supervisor s;
+  s.begin_tick(ok());
+  s.end_tick(0, true);
+  EXPECT_EQ(s.state(), State::tracking);
+  s.end_tick(0, false);
+  EXPECT_EQ(s.state(), State::safe_stop);
+  EXPECT_EQ(s.cause(), Cause::estimate);
+}
+
+TEST(Supervisor, TrackingSafeStopsOnSensorLossAndStaysUntilCleared) {
+  Supervisor s;
+  s.begin_tick(ok());
+  TickStatus lost = ok();
+  lost.sensor_valid = w::kValidSeam | w::kValidEncoders;  // joints: no ride-through
   const Command c = s.begin_tick(lost);
   EXPECT_EQ(s.state(), State::safe_stop);
   EXPECT_EQ(s.cause(), Cause::sensor_invalid);

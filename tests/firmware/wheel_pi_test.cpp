@@ -93,3 +93,55 @@ TEST(WheelPi, ResetForgetsTheIntegral) {
   pi.reset();
   EXPECT_EQ(pi.integral(), 0.0f);
 }
+
+// Encoder plausibility (docs/faults.md): glitches are ignored, repeated ones or a silent encoder
+// under a set-point latch the encoder fault.
+TEST(WheelPi, HealthyEncoderRaisesNoFault) {
+  WheelPiConfig c;
+  WheelSpeedPi pi(c);
+  Motor m;
+  for (int i = 0; i < 5000; ++i) m.step(pi.update(i < 2500 ? 20.0f : -5.0f, m.counts(c.counts_per_rad)), c.dt);
+  EXPECT_FALSE(pi.encoder_fault());
+  EXPECT_EQ(pi.glitches(), 0u);
+}
+
+TEST(WheelPi, OneGlitchIsIgnored) {
+  WheelPiConfig c;
+  WheelSpeedPi pi(c);
+  Motor m;
+  for (int i = 0; i < 1000; ++i) m.step(pi.update(5.0f, m.counts(c.counts_per_rad)), c.dt);
+  const float before = pi.speed();
+  const float integral = pi.integral();
+  m.step(pi.update(5.0f, m.counts(c.counts_per_rad) + 5000), c.dt);  // a jump of 5000 counts
+  EXPECT_EQ(pi.speed(), before);  // the last plausible speed is kept
+  EXPECT_NEAR(pi.integral(), integral, 1.0f);
+  EXPECT_EQ(pi.glitches(), 1u);
+  EXPECT_FALSE(pi.encoder_fault());
+}
+
+TEST(WheelPi, ThreeGlitchesInARowLatchAFault) {
+  WheelPiConfig c;
+  WheelSpeedPi pi(c);
+  std::int32_t n = 0;
+  pi.update(1.0f, n);
+  for (int i = 0; i < 2; ++i) pi.update(1.0f, n += 1000);
+  EXPECT_FALSE(pi.encoder_fault());
+  pi.update(1.0f, n += 1000);
+  EXPECT_TRUE(pi.encoder_fault());
+  pi.reset();  // a brake does not clear it
+  EXPECT_TRUE(pi.encoder_fault());
+}
+
+TEST(WheelPi, SilentEncoderUnderASetPointLatchesAFault) {
+  WheelPiConfig c;  // stuck after 500 periods (0.5 s) without a count under a set-point
+  WheelSpeedPi pi(c);
+  int steps = 0;
+  while (!pi.encoder_fault() && steps < 1000) {
+    pi.update(1.0f, 42);
+    ++steps;
+  }
+  EXPECT_EQ(steps, 501);  // the first update only primes the count
+  WheelSpeedPi idle(c);
+  for (int i = 0; i < 100000; ++i) idle.update(0.04f, 42);  // below stuck_min_speed: silence is right
+  EXPECT_FALSE(idle.encoder_fault());
+}

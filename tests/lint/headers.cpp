@@ -4,7 +4,9 @@
 // under hal/include or firmware/include is missing from this list.
 #include "wmm/fw/build_id.hpp"
 #include "wmm/fw/control_app.hpp"
+#include "wmm/fw/input_checks.hpp"
 #include "wmm/fw/link_watch.hpp"
+#include "wmm/fw/lockstep_node.hpp"
 #include "wmm/fw/operator.hpp"
 #include "wmm/fw/reports.hpp"
 #include "wmm/fw/schedule.hpp"
@@ -54,3 +56,5 @@ template class hal::HostLink<st::Usart<>>;
 template class hal::HostLink<hal::SemihostSerial>;
 template class fw::ClosedLoopWheels<st::QuadratureEncoders<>, st::HBridgePwm<>>;
 template class fw::ControlApp<hal::FrameHal>;
+template class fw::LockstepNode<st::Usart<>, st::TimerCycleCounter<>, std::uint32_t (*)()>;
+template class fw::LockstepNode<hal::SemihostSerial, st::TimerCycleCounter<>, std::uint32_t (*)()>;

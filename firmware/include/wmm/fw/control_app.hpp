@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "wmm/core/controller.hpp"
+#include "wmm/fw/input_checks.hpp"
 #include "wmm/fw/supervisor.hpp"
 #include "wmm/hal/roles.hpp"
 #include "wmm/wire/messages.hpp"
@@ -28,26 +29,37 @@ class ControlApp {
   // One control tick. status carries the requests and faults known outside (link, monitor,
   // operator); event_flags (wire::FirmwareFlag) go into this tick's frame.
   const wire::ActuatorFrame& tick(std::uint32_t tick_no, TickStatus status, std::uint32_t event_flags) {
-    const hal::SeamSample seam = hal_.seam.read();
+    const hal::SeamSample reading = hal_.seam.read();
     const hal::JointReading joints = hal_.joints.read();
     status.configured = configured();
-    status.sensor_valid = static_cast<std::uint8_t>((seam.valid ? wire::kValidSeam : 0u) |
+    status.sensor_valid = static_cast<std::uint8_t>((reading.valid ? wire::kValidSeam : 0u) |
                                                     (joints.valid ? wire::kValidJoints : 0u) |
                                                     (hal_.wheels.feedback_valid() ? wire::kValidEncoders : 0u));
+    // An invalid reading counts as invalid, not as out of range.
+    status.seam_in_range = !reading.valid || seam_in_envelope(reading);
+    status.arm_in_reach = !joints.valid || arm_in_envelope(joints.theta);
+    status.servos_following = !was_driving_ || !joints.valid || servos_following(theta_d_, joints.theta);
+    if (reading.valid && status.seam_in_range) {
+      good_seam_ = reading;
+    }
     const Command cmd = supervisor_.begin_tick(status);
+    // Riding through a bad seam reading: the core sees the last good one.
+    const hal::SeamSample& seam = supervisor_.riding_through() ? good_seam_ : reading;
 
     wire::ActuatorFrame& f = frame_;
     f = {};
     f.tick = tick_no;
     f.fw_flags = event_flags;
-    if ((status.sensor_valid & wire::kValidAll) != wire::kValidAll) f.fw_flags |= wire::kFwSensorInvalid;
+    if ((status.sensor_valid & wire::kValidAll) != wire::kValidAll || !status.seam_in_range) {
+      f.fw_flags |= wire::kFwSensorInvalid;
+    }
     core::Outputs out{};
     inputs_ = core::Inputs{joints.theta, seam.e1, seam.e2, seam.e3, seam.v_R, seam.omega_R};
     sensor_valid_ = status.sensor_valid;
     stepped_ = cmd.step_controller;
     if (cmd.step_controller) {
       out = controller_->step(inputs_);
-      supervisor_.end_tick(out.flags);
+      supervisor_.end_tick(out.flags, estimates_in_envelope(out.used));
       f.core_flags = out.flags;
       f.saturations = out.saturations;
       for (std::size_t i = 0; i < 3; ++i) f.links[i] = out.used.links[i].raw();
@@ -109,6 +121,7 @@ class ControlApp {
   std::optional<Ctrl> controller_;
   core::Period period_ = core::Period::from(0.01);
   std::array<core::Angle, 3> theta_d_{};
+  hal::SeamSample good_seam_{};  // the last valid, in-range seam reading
   bool was_driving_ = false;
   bool held_ = false;
   wire::ActuatorFrame frame_{};

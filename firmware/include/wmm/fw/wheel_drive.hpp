@@ -20,7 +20,7 @@ class ClosedLoopWheels {
     braked_ = false;
   }
   void brake() { braked_ = true; }
-  [[nodiscard]] bool feedback_valid() const { return started_; }
+  [[nodiscard]] bool feedback_valid() const { return started_ && !pi_[0].encoder_fault() && !pi_[1].encoder_fault(); }
   // Encoder counts of the last inner step (the flight recorder's wheel_counts).
   [[nodiscard]] std::array<std::int32_t, 2> counts() const { return {last_counts_[0], last_counts_[1]}; }
 
