@@ -30,7 +30,7 @@ using namespace wmm::sim;
 namespace {
 
 struct RunArgs {
-  std::string scenario, out_dir, controller = default_backend(), record_inputs, wheel_law, log;
+  std::string scenario, out_dir, controller = default_backend(), record_inputs, wheel_law, log, faults;
   int substeps = 10;
   bool quiet = false;
 };
@@ -58,6 +58,9 @@ int run_command(const RunArgs& a) {
   if (a.wheel_law == "paper") sc.wheel_law = WheelLaw::paper;
   if (a.wheel_law == "pe") sc.wheel_law = WheelLaw::pe;
   if (a.wheel_law == "frozen") sc.wheel_law = WheelLaw::frozen;
+  if (!a.faults.empty()) {
+    for (Fault& f : load_faults(a.faults, sc)) sc.faults.push_back(f);
+  }
   auto backend = make_backend(a.controller, sc);
   if (a.substeps < 1) throw std::invalid_argument("--substeps must be >= 1");
 
@@ -176,6 +179,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("scenario", a.scenario, "scenario file (JSON, schema wmm-scenario/1 or /2)")->required();
   run_cmd->add_option("--out,-o", a.out_dir, "output folder (created if missing)")->required();
   run_cmd->add_option("--controller,-c", a.controller, "controller backend (default " + default_backend() + "):" + controllers);
+  run_cmd->add_option("--faults", a.faults,
+                      "also inject the faults of this wmm-faults/1 file (docs/faults.md); needs -c sitl for most kinds")
+      ->check(CLI::ExistingFile);
   run_cmd->add_option("--substeps", a.substeps, "RK4 sub-steps per control tick (default 10)")->check(CLI::PositiveNumber);
   run_cmd->add_option("--wheel-law", a.wheel_law, "override the scenario's adaptation.wheel_law")
       ->check(CLI::IsMember({"paper", "pe", "frozen"}));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace wmm::sim {
@@ -37,9 +38,14 @@ fw::WheelPiConfig wheel_pi_config(const Models::Wheels& w) {
 WheelDrive::WheelDrive(const Models::Wheels& w)
     : h_(w.inner_period), motor_(w.time_constant, w.max_speed), encoder_(w.counts_per_rev), pi_(wheel_pi_config(w)) {}
 
-double WheelDrive::step(double setpoint) {
+double WheelDrive::step(double setpoint, bool brake, std::int32_t offset, bool stuck) {
   // As in the SysTick ISR: read the encoder, update the PI, apply the duty for one period.
-  const hal::Duty duty = pi_.update(static_cast<float>(setpoint), encoder_.counts(motor_.angle()));
+  if (!stuck) read_ = encoder_.counts(motor_.angle()) + offset;
+  if (brake) {
+    pi_.reset();
+    return motor_.step(0, h_);
+  }
+  const hal::Duty duty = pi_.update(static_cast<float>(setpoint), read_);
   return motor_.step(duty, h_);
 }
 
@@ -96,6 +102,7 @@ double slip_scale(const Models::Slip& s, bool right, double t) {
 
 PlantModels::PlantModels(const Scenario& sc, const PlantState& initial, int substeps)
     : m_(sc.models),
+      faults_(sc.faults),
       steps_per_tick_(sc.models.wheels_on() ? static_cast<int>(std::llround(sc.period / sc.models.wheels.inner_period))
                                             : substeps),
       servos_{Servo(sc.models.servos, 0, initial.theta[0]), Servo(sc.models.servos, 1, initial.theta[1]),
@@ -108,17 +115,44 @@ std::array<double, 3> PlantModels::joint_feedback(const Joints& theta) const {
   return {servos_[0].feedback(theta[0]), servos_[1].feedback(theta[1]), servos_[2].feedback(theta[2])};
 }
 
+std::uint8_t PlantModels::encoder_valid() const {
+  if (!m_.wheels_on()) return 0x04;
+  return right_.feedback_valid() && left_.feedback_valid() ? 0x04 : 0x00;  // wire::kValidEncoders
+}
+
 void PlantModels::advance(Plant& plant, const ActuatorCommand& cmd, double t, double T) {
+  using K = Fault::Kind;
   const double h = T / steps_per_tick_;
   const bool servos = m_.servos_on();
   for (int i = 0; i < steps_per_tick_; ++i) {
     const double ti = t + i * h;
+    // Faults: per wheel an encoder offset (a glitch stays in the count), stuck, slip scale.
+    std::array<std::int32_t, 2> offset{};
+    std::array<bool, 2> stuck{};
+    std::array<double, 2> scale{slip_scale(m_.slip, true, ti), slip_scale(m_.slip, false, ti)};
+    std::array<bool, 3> joint_stuck{};
+    std::array<double, 3> joint_rate_max{};
+    joint_rate_max.fill(std::numeric_limits<double>::infinity());
+    for (const Fault& f : faults_) {
+      for (std::size_t w = 0; w < 2; ++w) {
+        if (!f.on_wheel(w)) continue;
+        if (f.kind == K::encoder_glitch && ti >= f.start) offset[w] += static_cast<std::int32_t>(f.value);
+        if (f.kind == K::encoder_stuck && f.active(ti)) stuck[w] = true;
+        if (f.kind == K::wheel_slip && f.active(ti)) scale[w] *= f.value;
+      }
+      if (f.kind == K::servo_stuck && f.active(ti)) joint_stuck[f.joint] = true;
+      if (f.kind == K::servo_rate_limit && f.active(ti)) joint_rate_max[f.joint] = std::min(joint_rate_max[f.joint], f.value);
+    }
     ActuatorCommand actual;
-    for (std::size_t j = 0; j < 3; ++j) actual.theta_dot[j] = servos ? servos_[j].step(cmd.theta_dot[j], h) : cmd.theta_dot[j];
-    const double wr = m_.wheels_on() ? right_.step(cmd.omega_rw) : cmd.omega_rw;
-    const double wl = m_.wheels_on() ? left_.step(cmd.omega_lw) : cmd.omega_lw;
-    actual.omega_rw = wr * slip_scale(m_.slip, true, ti);
-    actual.omega_lw = wl * slip_scale(m_.slip, false, ti);
+    for (std::size_t j = 0; j < 3; ++j) {
+      // A stuck or rate-limited joint: its set-point still integrates in the servo, the joint lags.
+      const double rate = servos ? servos_[j].step(cmd.theta_dot[j], h) : cmd.theta_dot[j];
+      actual.theta_dot[j] = joint_stuck[j] ? 0.0 : std::clamp(rate, -joint_rate_max[j], joint_rate_max[j]);
+    }
+    const double wr = m_.wheels_on() ? right_.step(cmd.omega_rw, cmd.brake, offset[0], stuck[0]) : (cmd.brake ? 0 : cmd.omega_rw);
+    const double wl = m_.wheels_on() ? left_.step(cmd.omega_lw, cmd.brake, offset[1], stuck[1]) : (cmd.brake ? 0 : cmd.omega_lw);
+    actual.omega_rw = wr * scale[0];
+    actual.omega_lw = wl * scale[1];
     plant.advance(actual, h);
   }
 }

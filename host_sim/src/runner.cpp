@@ -14,17 +14,20 @@
 #include "wmm/core/interface.hpp"
 #include "wmm/sim/models.hpp"
 #include "wmm/sim/plant.hpp"
+#include "wmm/fw/supervisor.hpp"
 #include "wmm/sim/seam.hpp"
+#include "wmm/wire/messages.hpp"
 
 namespace wmm::sim {
 
-const std::array<const char*, 34>& trace_columns() {
-  static const std::array<const char*, 34> names{
+const std::array<const char*, 36>& trace_columns() {
+  static const std::array<const char*, 36> names{
       "t",         "e1",          "e2",          "e3",          "e4",           "e5",           "e6",
       "L1_hat",    "L2_hat",      "L3_hat",      "r_hat",       "b_hat",        "X_E",          "Y_E",
       "Phi_E",     "X_P",         "Y_P",         "Phi_P",       "X_R",          "Y_R",          "Phi_R",
       "theta1",    "theta2",      "theta3",      "theta1_dot_cmd", "theta2_dot_cmd", "theta3_dot_cmd",
-      "v_P_cmd",   "omega_P_cmd", "omega_rw_cmd", "omega_lw_cmd", "v_R",         "omega_R",      "flags"};
+      "v_P_cmd",   "omega_P_cmd", "omega_rw_cmd", "omega_lw_cmd", "v_R",         "omega_R",      "flags",
+      "fw_state",  "fw_flags"};
   return names;
 }
 
@@ -43,10 +46,38 @@ std::string flag_name(unsigned bit) {
   }
 }
 
+namespace {
+
+// The faults the controller's inputs carry: seam validity, reference, tick cost, the frame.
+void apply_tick_faults(const Scenario& sc, double t, TickInput& in) {
+  using K = Fault::Kind;
+  for (const Fault& f : sc.faults) {
+    if (!f.active(t)) continue;
+    switch (f.kind) {
+      case K::seam_invalid: in.valid = static_cast<std::uint8_t>(in.valid & ~wire::kValidSeam); break;
+      case K::reference:
+        if (!std::isnan(f.v_R)) in.v_R = f.v_R;
+        if (!std::isnan(f.omega_R)) in.omega_R = f.omega_R;
+        break;
+      case K::tick_overrun: in.tick_cost = f.value; break;
+      case K::frame_corrupt: in.link = TickInput::Link::corrupt; break;
+      case K::frame_drop: in.link = TickInput::Link::drop; break;
+      default: break;  // plant and sensor faults: PlantModels
+    }
+  }
+}
+
+}  // namespace
+
 Summary run(const Scenario& sc, ControllerBackend& backend, const RunOptions& options) {
   const Seam seam = seam_of(sc);
-  // wmm-scenario/2 models, when any is on; otherwise the ideal plant exactly as before.
-  const bool ideal = sc.models.ideal();
+  for (const Fault& f : sc.faults) {
+    if (needs_firmware(f.kind) && !backend.has_supervisor()) {
+      throw std::invalid_argument(std::string("fault ") + to_string(f.kind) + " needs the firmware's supervisor: run with --controller sitl or --pil (not " + backend.name() + ")");
+    }
+  }
+  // wmm-scenario/2 models or faults, when any is on; otherwise the ideal plant exactly as before.
+  const bool ideal = sc.models.ideal() && sc.faults.empty();
   if (options.substeps < 1) throw std::invalid_argument("plant sub-steps must be >= 1");
   Plant plant(sc.plant, initial_state(sc), ideal ? options.substeps : PlantModels::plant_substeps());
   std::optional<PlantModels> models;
@@ -63,6 +94,8 @@ Summary run(const Scenario& sc, ControllerBackend& backend, const RunOptions& op
   sum.L_true = sc.plant.links;
   sum.r_true = sc.plant.wheel_radius;
   sum.b_true = sc.plant.half_wheelbase;
+  sum.supervised = backend.has_supervisor();
+  sum.faults = sc.faults;
   std::optional<double> settled_since;
   const std::uint32_t progress_every = std::max<std::uint32_t>(1, N / 100);
 
@@ -82,7 +115,12 @@ Summary run(const Scenario& sc, ControllerBackend& backend, const RunOptions& op
     in.e3 = seen.e3;
     in.v_R = ref.v;
     in.omega_R = ref.omega;
+    if (models) in.valid = static_cast<std::uint8_t>((in.valid & ~wire::kValidEncoders) | models->encoder_valid());
+    apply_tick_faults(sc, t, in);
     const TickOutput out = backend.step(in);
+    for (FirmwareEvent& e : backend.take_events()) sum.events.push_back(std::move(e));
+    if (!out.answered) ++sum.unanswered;
+    sum.final_state = out.fw_state;
     if (options.on_tick) options.on_tick(in, out);
 
     const TorchPose E = plant.torch();
@@ -110,6 +148,8 @@ Summary run(const Scenario& sc, ControllerBackend& backend, const RunOptions& op
     row.v_R = ref.v;
     row.omega_R = ref.omega;
     row.flags = out.flags;
+    row.fw_state = out.fw_state;
+    row.fw_flags = out.fw_flags;
     if (options.on_row) options.on_row(row);
 
     for (std::size_t i = 0; i < 6; ++i) {
@@ -132,7 +172,7 @@ Summary run(const Scenario& sc, ControllerBackend& backend, const RunOptions& op
     sum.b_hat = out.b_hat;
 
     if (k < N) {
-      const ActuatorCommand cmd{out.theta_dot, out.omega_rw, out.omega_lw};
+      const ActuatorCommand cmd{out.theta_dot, out.omega_rw, out.omega_lw, (out.fw_flags & wire::kFwWheelsBraked) != 0u};
       if (models) {
         models->advance(plant, cmd, t, sc.period);
       } else {
@@ -181,7 +221,7 @@ void TraceWriter::write(const TraceRow& r) {
   for (double v : r.theta) num(v);
   for (double v : r.theta_dot_cmd) num(v);
   for (double v : {r.v_P_cmd, r.omega_P_cmd, r.omega_rw_cmd, r.omega_lw_cmd, r.v_R, r.omega_R}) num(v);
-  w.out << r.flags << '\n';
+  w.out << r.flags << ',' << unsigned{r.fw_state} << ',' << r.fw_flags << '\n';
 }
 
 void TraceWriter::close() {
@@ -211,6 +251,21 @@ std::string summary_json(const Summary& s) {
   j["flag_ticks"] = nlohmann::ordered_json::object();
   for (unsigned b = 0; b < 32; ++b) {
     if (s.flag_ticks[b]) j["flag_ticks"][flag_name(b)] = s.flag_ticks[b];
+  }
+  if (!s.faults.empty()) {
+    j["faults"] = nlohmann::ordered_json::array();
+    for (const Fault& f : s.faults) {
+      j["faults"].push_back({{"kind", to_string(f.kind)},
+                             {"start_s", f.start},
+                             {"end_s", std::isfinite(f.end) ? nlohmann::ordered_json(f.end) : nlohmann::ordered_json(nullptr)}});
+    }
+  }
+  if (s.supervised) {
+    nlohmann::ordered_json events = nlohmann::ordered_json::array();
+    for (const FirmwareEvent& e : s.events) events.push_back({{"tick", e.tick}, {"t_s", e.tick * s.period}, {"event", e.what}});
+    j["supervisor"] = {{"final_state", fw::to_string(static_cast<fw::State>(s.final_state))},
+                       {"unanswered_ticks", s.unanswered},
+                       {"events", events}};
   }
   return j.dump(2) + "\n";
 }
@@ -248,6 +303,15 @@ std::string summary_table(const Summary& s) {
   est("L3", s.L_hat[2], s.L_true[2]);
   est("r", s.r_hat, s.r_true);
   est("b", s.b_hat, s.b_true);
+  if (s.supervised) {
+    o << "supervisor: final state " << fw::to_string(static_cast<fw::State>(s.final_state)) << ", " << s.events.size()
+      << " events";
+    for (std::size_t i = 0; i < s.events.size() && i < 8; ++i) {
+      o << (i ? "; " : ": ") << "tick " << s.events[i].tick << " " << s.events[i].what;
+    }
+    if (s.events.size() > 8) o << "; ...";
+    o << "\n";
+  }
   if (s.flagged_ticks) {
     o << "controller flags (ticks):";
     for (unsigned b = 0; b < 32; ++b) {

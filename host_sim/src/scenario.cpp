@@ -4,7 +4,9 @@
 
 #include <cmath>
 #include <fstream>
+#include <array>
 #include <initializer_list>
+#include <utility>
 #include <numbers>
 #include <sstream>
 
@@ -307,10 +309,11 @@ bool Models::sensor_on() const {
 
 std::uint32_t Scenario::ticks() const { return static_cast<std::uint32_t>(std::llround(duration / period)); }
 
-Scenario parse_scenario(const std::string& text, const std::string& file) {
-  json j;
+namespace {
+
+json parse_json(const std::string& text, const std::string& file) {
   try {
-    j = json::parse(text);
+    return json::parse(text);
   } catch (const json::exception& e) {
     ErrorLocator where;
     (void)json::sax_parse(text, &where);
@@ -319,6 +322,145 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     const bool overflow = dynamic_cast<const json::out_of_range*>(&e) != nullptr;
     throw ScenarioError(file + ": " + at + (overflow ? "must be finite: " : "invalid JSON: ") + e.what());
   }
+}
+
+constexpr std::array<std::pair<Fault::Kind, const char*>, 10> kFaultNames{{
+    {Fault::Kind::seam_invalid, "seam_invalid"},
+    {Fault::Kind::encoder_glitch, "encoder_glitch"},
+    {Fault::Kind::encoder_stuck, "encoder_stuck"},
+    {Fault::Kind::wheel_slip, "wheel_slip"},
+    {Fault::Kind::servo_stuck, "servo_stuck"},
+    {Fault::Kind::servo_rate_limit, "servo_rate_limit"},
+    {Fault::Kind::reference, "reference"},
+    {Fault::Kind::tick_overrun, "tick_overrun"},
+    {Fault::Kind::frame_corrupt, "frame_corrupt"},
+    {Fault::Kind::frame_drop, "frame_drop"},
+}};
+
+// One entry of a fault list: kind, start_s, optional duration_s (none: to the end), and the
+// kind's own keys.
+Fault fault(const Node& n, const Scenario& sc) {
+  if (!n.raw().is_object()) n.fail("must be an object");
+  const Node kind = n.at("kind");
+  const std::string name = kind.string();
+  Fault f;
+  bool known = false;
+  std::string all;
+  for (const auto& [k, text] : kFaultNames) {
+    all += std::string(all.empty() ? "" : ", ") + text;
+    if (name == text) {
+      f.kind = k;
+      known = true;
+    }
+  }
+  if (!known) kind.fail("unknown fault \"" + name + "\" (known: " + all + ")");
+  using K = Fault::Kind;
+  switch (f.kind) {
+    case K::encoder_glitch: n.expect_object({"kind", "start_s", "wheel", "counts"}); break;
+    case K::encoder_stuck: n.expect_object({"kind", "start_s", "duration_s", "wheel"}); break;
+    case K::wheel_slip: n.expect_object({"kind", "start_s", "duration_s", "wheel", "scale"}); break;
+    case K::servo_stuck: n.expect_object({"kind", "start_s", "duration_s", "joint"}); break;
+    case K::servo_rate_limit: n.expect_object({"kind", "start_s", "duration_s", "joint", "max_rate_deg_s"}); break;
+    case K::reference: n.expect_object({"kind", "start_s", "duration_s", "v_R_mps", "omega_R_rad_s"}); break;
+    case K::tick_overrun: n.expect_object({"kind", "start_s", "duration_s", "tick_s"}); break;
+    case K::seam_invalid:
+    case K::frame_corrupt:
+    case K::frame_drop: n.expect_object({"kind", "start_s", "duration_s"}); break;
+  }
+  f.start = n.at("start_s").non_negative();
+  if (n.has("duration_s")) f.end = f.start + n.at("duration_s").positive();
+  if (f.kind == K::encoder_glitch) f.end = f.start + sc.period;  // a jump happens once
+  if (n.has("wheel")) {
+    const Node w = n.at("wheel");
+    const std::string s = w.string();
+    if (s == "right") f.wheel = 0;
+    else if (s == "left") f.wheel = 1;
+    else if (s == "both") f.wheel = -1;
+    else w.fail("must be \"right\", \"left\" or \"both\" (is \"" + s + "\")");
+  }
+  if (f.kind == K::encoder_glitch || f.kind == K::encoder_stuck) {
+    if (!sc.models.wheels_on()) n.fail("encoder faults need the wheel model (models.wheels.time_constant_s > 0)");
+  }
+  if (f.kind == K::encoder_glitch) {
+    const Node c = n.at("counts");
+    f.value = c.number();
+    if (f.value != std::floor(f.value) || f.value == 0 || std::abs(f.value) > 1e6) c.fail("must be a whole number of counts, non-zero, |counts| <= 1e6");
+  }
+  if (f.kind == K::wheel_slip) {
+    const Node c = n.at("scale");
+    f.value = c.non_negative();
+    if (f.value > 1) c.fail("must be in [0, 1] (is " + fmt(f.value) + ")");
+  }
+  if (f.kind == K::servo_stuck || f.kind == K::servo_rate_limit) {
+    const Node j = n.at("joint");
+    const std::uint64_t joint = j.whole(3);
+    if (joint == 0) j.fail("must be 1, 2 or 3");
+    f.joint = static_cast<std::size_t>(joint - 1);
+  }
+  if (f.kind == K::servo_rate_limit) f.value = n.at("max_rate_deg_s").positive() * kDeg;
+  if (f.kind == K::reference) {
+    if (!n.has("v_R_mps") && !n.has("omega_R_rad_s")) n.fail("needs v_R_mps or omega_R_rad_s");
+    // The wire carries them in the core's formats (±8 m/s, ±32 rad/s); beyond that nothing could send them.
+    if (n.has("v_R_mps")) {
+      const Node v = n.at("v_R_mps");
+      f.v_R = v.number();
+      if (std::abs(f.v_R) >= 8) v.fail("must be within ±8 m/s, the wire format's range (is " + fmt(f.v_R) + ")");
+    }
+    if (n.has("omega_R_rad_s")) {
+      const Node w = n.at("omega_R_rad_s");
+      f.omega_R = w.number();
+      if (std::abs(f.omega_R) >= 32) w.fail("must be within ±32 rad/s, the wire format's range (is " + fmt(f.omega_R) + ")");
+    }
+  }
+  if (f.kind == K::tick_overrun) {
+    const Node d = n.at("tick_s");
+    f.value = d.positive();
+    if (f.value > 1) d.fail("must be <= 1 s (is " + fmt(f.value) + ")");
+  }
+  return f;
+}
+
+std::vector<Fault> fault_list(const Node& n, const Scenario& sc) {
+  std::vector<Fault> out;
+  const std::size_t count = n.array(0);
+  for (std::size_t i = 0; i < count; ++i) out.push_back(fault(n.at(i), sc));
+  return out;
+}
+
+}  // namespace
+
+const char* to_string(Fault::Kind k) {
+  for (const auto& [kind, text] : kFaultNames) {
+    if (kind == k) return text;
+  }
+  return "?";
+}
+
+bool needs_firmware(Fault::Kind k) {
+  using K = Fault::Kind;
+  return k == K::seam_invalid || k == K::reference || k == K::tick_overrun || k == K::frame_corrupt ||
+         k == K::frame_drop || k == K::encoder_glitch || k == K::encoder_stuck;
+}
+
+std::vector<Fault> parse_faults(const std::string& text, const std::string& file, const Scenario& sc) {
+  const json j = parse_json(text, file);
+  const Node root(j, "", file);
+  root.expect_object({"schema", "faults"});
+  const Node schema = root.at("schema");
+  if (schema.string() != "wmm-faults/1") schema.fail("must be \"wmm-faults/1\" (is \"" + schema.string() + "\")");
+  return fault_list(root.at("faults"), sc);
+}
+
+std::vector<Fault> load_faults(const std::string& path, const Scenario& sc) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(path + ": cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_faults(text.str(), path, sc);
+}
+
+Scenario parse_scenario(const std::string& text, const std::string& file) {
+  const json j = parse_json(text, file);
   Scenario sc;
   sc.file = file;
   const Node root(j, "", sc.file);
@@ -337,7 +479,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
                         "adaptation", "estimates"});
   } else {
     root.expect_object({"schema", "name", "duration_s", "control_period_s", "plant", "initial", "seam", "gains",
-                        "adaptation", "estimates", "models"});
+                        "adaptation", "estimates", "models", "faults"});
   }
   const Node name = root.at("name");
   sc.name = name.string();
@@ -407,6 +549,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
       }
     }
   }
+  if (root.has("faults")) sc.faults = fault_list(root.at("faults"), sc);
   return sc;
 }
 

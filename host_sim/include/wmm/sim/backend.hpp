@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace wmm::sim {
 
@@ -14,6 +15,10 @@ struct TickInput {
   std::array<double, 3> theta{};  // joint angles, rad
   double e1 = 0, e2 = 0, e3 = 0;  // seam error (m, m, rad; e3 wrapped)
   double v_R = 0, omega_R = 0;    // reference speed and turn rate
+  // What only the firmware's supervisor sees (sitl, pil); the core-only backends ignore it.
+  std::uint8_t valid = 0x07;  // wire::SensorValid bits: seam, joints, encoders
+  double tick_cost = 0;       // s the firmware's tick takes (0: nominal); a fault makes it long
+  enum class Link : std::uint8_t { ok, corrupt, drop } link = Link::ok;  // this tick's sensor frame
 };
 
 // Raw fixed-point words of a tick's outputs, for bit-for-bit comparison (SIL vs PIL, replay).
@@ -39,6 +44,13 @@ struct TickOutput {
   std::optional<RawOutputs> raw;     // set by fixed-point backends
   std::uint8_t fw_state = 3;         // supervisor state (tracking for in-process backends; PIL: the firmware's)
   std::uint32_t fw_flags = 0;        // wire::kFw* bits (PIL: the firmware's actuator frame)
+  bool answered = true;              // false: the firmware sent no actuator frame this tick
+};
+
+// Something the firmware reported (sitl, pil): an ErrorReport or a supervisor state change.
+struct FirmwareEvent {
+  std::uint32_t tick = 0;
+  std::string what;    // "state safe_stop (sensor_invalid)", "error corrupted (detail 1)", ...
 };
 
 class ControllerBackend {
@@ -48,6 +60,10 @@ class ControllerBackend {
   virtual TickOutput step(const TickInput& in) = 0;
   // Identity of the code behind the backend, for log headers (PIL: the firmware's build id).
   [[nodiscard]] virtual std::string build_id() const { return "wmm-sim " + name(); }
+  // True if the backend runs the firmware's supervisor (faults that need it are allowed).
+  [[nodiscard]] virtual bool has_supervisor() const { return false; }
+  // Events since the last call, in order.
+  virtual std::vector<FirmwareEvent> take_events() { return {}; }
 };
 
 }  // namespace wmm::sim

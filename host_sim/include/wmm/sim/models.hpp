@@ -55,8 +55,12 @@ class Encoder {
 class WheelDrive {
  public:
   explicit WheelDrive(const Models::Wheels& w);
-  // One inner period with set-point `setpoint` (rad/s); returns the wheel's mean speed over it.
-  double step(double setpoint);
+  // One inner period with set-point `setpoint` (rad/s), or braked (the PI reset, the bridge
+  // shorted: duty 0); returns the wheel's mean speed over it. The encoder reads `offset` more
+  // counts than the wheel turned, and nothing new while `stuck`.
+  double step(double setpoint, bool brake = false, std::int32_t offset = 0, bool stuck = false);
+  // The firmware's encoder health (fw::WheelSpeedPi::encoder_fault).
+  [[nodiscard]] bool feedback_valid() const { return !pi_.encoder_fault(); }
   [[nodiscard]] const WheelMotor& motor() const { return motor_; }
   [[nodiscard]] const fw::WheelSpeedPi& pi() const { return pi_; }
 
@@ -65,6 +69,7 @@ class WheelDrive {
   WheelMotor motor_;
   Encoder encoder_;
   fw::WheelSpeedPi pi_;
+  std::int32_t read_ = 0;
 };
 
 class Servo {
@@ -103,7 +108,11 @@ class SeamSensor {
 // All models of a scenario around one Plant: measurement at t_k, actuation over [t_k, t_k+T).
 class PlantModels {
  public:
+  // The scenario's faults that act on the plant and its sensors (servo, wheel, encoder) are
+  // applied here; the others by the runner.
   PlantModels(const Scenario& sc, const PlantState& initial, int substeps);
+  // wire::kValidEncoders when both wheels' encoders are healthy (always without a wheel model).
+  [[nodiscard]] std::uint8_t encoder_valid() const;
   [[nodiscard]] std::array<double, 3> joint_feedback(const Joints& theta) const;
   [[nodiscard]] SeamError seam_reading(const SeamError& truth) { return sensor_.measure(truth); }
   // Integrates the plant over one control period from t with the controller's set-points.
@@ -113,6 +122,7 @@ class PlantModels {
 
  private:
   const Models& m_;
+  const std::vector<Fault>& faults_;
   int steps_per_tick_;
   std::array<Servo, 3> servos_;
   WheelDrive right_, left_;

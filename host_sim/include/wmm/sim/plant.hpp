@@ -15,6 +15,7 @@ struct PlantState {
 struct ActuatorCommand {
   Joints theta_dot{};
   double omega_rw = 0, omega_lw = 0;
+  bool brake = false;  // the firmware brakes the wheels (both bridge inputs high)
 };
 
 struct TorchPose {

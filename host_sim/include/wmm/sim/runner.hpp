@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "wmm/sim/backend.hpp"
 #include "wmm/sim/scenario.hpp"
@@ -25,10 +26,12 @@ struct TraceRow {
   double v_P_cmd = 0, omega_P_cmd = 0, omega_rw_cmd = 0, omega_lw_cmd = 0;
   double v_R = 0, omega_R = 0;  // extra: the reference velocity given to the controller
   std::uint32_t flags = 0;      // extra: wmm::core::Flag bits (0 for the double reference)
+  std::uint8_t fw_state = 3;    // extra: the firmware's supervisor state (tracking without one)
+  std::uint32_t fw_flags = 0;   // extra: wire::kFw* bits of the tick's actuator frame
 };
 
 // Column names, spec section 7 order first, then the extras.
-[[nodiscard]] const std::array<const char*, 34>& trace_columns();
+[[nodiscard]] const std::array<const char*, 36>& trace_columns();
 
 struct ErrorStats {
   double initial = 0, max_abs = 0, final = 0;
@@ -46,6 +49,12 @@ struct Summary {
   double r_hat = 0, r_true = 0, b_hat = 0, b_true = 0;
   std::uint32_t flagged_ticks = 0;              // ticks with any flag set
   std::array<std::uint32_t, 32> flag_ticks{};  // ticks with flag bit i set (wmm::core::Flag)
+  // With the firmware's supervisor (sitl, pil): its final state and what it reported.
+  bool supervised = false;
+  std::uint8_t final_state = 3;
+  std::uint32_t unanswered = 0;      // ticks without an actuator frame
+  std::vector<FirmwareEvent> events;
+  std::vector<Fault> faults;
 };
 
 // Name of a wmm::core::Flag bit ("bit<i>" for bits the core does not define).

@@ -89,6 +89,36 @@ struct Models {
   [[nodiscard]] bool right_or_left_slips() const { return slip.right != 1.0 || slip.left != 1.0; }
 };
 
+// One injected fault of `wmm-scenario/2`'s `faults` list or a `wmm-faults/1` file
+// (docs/faults.md): active on the ticks with start <= t < end.
+struct Fault {
+  enum class Kind {
+    seam_invalid,      // the seam reading is flagged invalid (sensor lost lock)
+    encoder_glitch,    // the encoder count jumps by `value` counts at start (once)
+    encoder_stuck,     // the encoder stops counting
+    wheel_slip,        // the wheel's ground speed is `value` × r × ω
+    servo_stuck,       // the joint does not move
+    servo_rate_limit,  // the joint moves at most `value` rad/s
+    reference,         // the reference the controller receives is replaced (v_R, ω_R)
+    tick_overrun,      // the firmware's tick takes `value` s
+    frame_corrupt,     // the sensor frame to the firmware has a flipped byte
+    frame_drop,        // the sensor frame to the firmware is lost
+  };
+  Kind kind = Kind::seam_invalid;
+  double start = 0, end = std::numeric_limits<double>::infinity();  // s
+  int wheel = -1;  // 0 right, 1 left, -1 both
+  std::size_t joint = 0;  // 0..2
+  double value = 0;
+  double v_R = std::numeric_limits<double>::quiet_NaN();      // reference: NaN = unchanged
+  double omega_R = std::numeric_limits<double>::quiet_NaN();
+  [[nodiscard]] bool active(double t) const { return t >= start && t < end; }
+  [[nodiscard]] bool on_wheel(std::size_t w) const { return wheel < 0 || static_cast<std::size_t>(wheel) == w; }
+};
+
+[[nodiscard]] const char* to_string(Fault::Kind k);
+// True for faults only the firmware's supervisor can act on (sitl and pil backends).
+[[nodiscard]] bool needs_firmware(Fault::Kind k);
+
 struct Scenario {
   std::string file;  // as given to load_scenario, for messages
   int schema_version = 1;
@@ -120,6 +150,7 @@ struct Scenario {
   } estimates;
 
   Models models;  // wmm-scenario/2 only; all ideal for version 1
+  std::vector<Fault> faults;  // wmm-scenario/2 only; none for version 1
 
   // Number of ticks N = duration / period (rows k = 0..N of a trace).
   [[nodiscard]] std::uint32_t ticks() const;
@@ -129,5 +160,9 @@ struct Scenario {
 [[nodiscard]] Scenario load_scenario(const std::string& path);
 // Same from JSON text; `file` only names the source in messages.
 [[nodiscard]] Scenario parse_scenario(const std::string& text, const std::string& file);
+// A `wmm-faults/1` file ({"schema": "wmm-faults/1", "faults": [...]}), checked against the
+// scenario it will run with (encoder faults need its wheel model); throws ScenarioError.
+[[nodiscard]] std::vector<Fault> parse_faults(const std::string& text, const std::string& file, const Scenario& sc);
+[[nodiscard]] std::vector<Fault> load_faults(const std::string& path, const Scenario& sc);
 
 }  // namespace wmm::sim
