@@ -13,7 +13,7 @@ namespace wmm::pil {
 
 std::string default_firmware() { return PIL_DEFAULT_FIRMWARE; }
 
-wire::SensorFrame to_sensor_frame(std::uint32_t tick, const core::Inputs& in) {
+wire::SensorFrame to_sensor_frame(std::uint32_t tick, const core::Inputs& in, std::uint8_t valid) {
   wire::SensorFrame f;
   f.tick = tick;
   for (std::size_t i = 0; i < 3; ++i) f.theta[i] = in.theta[i].raw();
@@ -22,8 +22,8 @@ wire::SensorFrame to_sensor_frame(std::uint32_t tick, const core::Inputs& in) {
   f.e3 = in.e3.raw();
   f.v_R = in.v_R.raw();
   f.omega_R = in.omega_R.raw();
-  // The ideal plant has no encoders to read; counts stay 0 and are declared current.
-  f.valid = wire::kValidAll;
+  // The plant's encoders stay on the host (its wheel model); counts stay 0, their health is a bit.
+  f.valid = valid;
   return f;
 }
 
@@ -48,15 +48,32 @@ core::Outputs to_outputs(const wire::ActuatorFrame& f) {
 }
 
 PilBackend::PilBackend(const core::Config& config, const Options& options) : session_(config, options) {}
-PilBackend::PilBackend(const sim::Scenario& sc, const Options& options) : session_(sim::core_config(sc), options) {}
+namespace {
+
+Options for_scenario(const sim::Scenario& sc, Options o) {
+  for (const sim::Fault& f : sc.faults) {
+    if (f.kind == sim::Fault::Kind::tick_overrun) {
+      throw Error("fault tick_overrun cannot run under QEMU (its tick time is host time): use -c sitl");
+    }
+  }
+  o.fault_run = o.fault_run || !sc.faults.empty();
+  return o;
+}
+
+}  // namespace
+
+PilBackend::PilBackend(const sim::Scenario& sc, const Options& options)
+    : session_(sim::core_config(sc), for_scenario(sc, options)) {}
 PilBackend::~PilBackend() = default;
 
 sim::TickOutput PilBackend::step(const sim::TickInput& in) {
-  const wire::ActuatorFrame f = session_.step(to_sensor_frame(in.tick, sim::quantize_inputs(in)));
-  sim::TickOutput out = sim::to_tick_output(to_outputs(f));
-  out.fw_state = f.state;
-  out.fw_flags = f.fw_flags;
-  return out;
+  const sim::TickInput seen = as_sensed(in);
+  const wire::SensorFrame frame = to_sensor_frame(in.tick, sim::quantize_inputs(seen), seen.valid);
+  if (!session_.options().fault_run) return trace_.on_tick(in.tick, {}, session_.step(frame));
+  using L = Session::Link;
+  const L link = in.link == sim::TickInput::Link::drop ? L::drop : in.link == sim::TickInput::Link::corrupt ? L::corrupt : L::ok;
+  const FaultyTick got = session_.step_faulty(frame, link);
+  return trace_.on_tick(in.tick, got.reports, got.frame);
 }
 
 std::string PilBackend::report() const {

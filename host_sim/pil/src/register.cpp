@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "wmm/pil/backend.hpp"
+#include "wmm/pil/sitl_backend.hpp"
 #include "wmm/sim/backends.hpp"
 #include "wmm/sim/cli.hpp"
 
@@ -26,12 +27,16 @@ class ReportingBackend final : public wmm::sim::ControllerBackend {
   [[nodiscard]] std::string name() const override { return "pil"; }
   wmm::sim::TickOutput step(const wmm::sim::TickInput& in) override { return pil_.step(in); }
   [[nodiscard]] std::string build_id() const override { return pil_.session().build_id(); }
+  [[nodiscard]] bool has_supervisor() const override { return pil_.has_supervisor(); }
+  std::vector<wmm::sim::FirmwareEvent> take_events() override { return pil_.take_events(); }
 
  private:
   wmm::pil::PilBackend pil_;
 };
 
 const bool registered = [] {
+  wmm::sim::register_backend("sitl", "the firmware's lockstep node (supervisor, link checks) in-process, for fault runs",
+                             [](const wmm::sim::Scenario& sc) { return std::make_unique<wmm::pil::SitlBackend>(sc); });
   wmm::sim::register_backend("pil", "the firmware image under QEMU (processor in the loop)",
                              [](const wmm::sim::Scenario& sc) { return std::make_unique<ReportingBackend>(sc); });
   wmm::sim::register_run_options([](CLI::App& run, std::string& controller) {

@@ -329,7 +329,7 @@ wire::FrameView Session::receive(std::chrono::milliseconds timeout, const char* 
         if (wire::decode_payload(f, stats_.firmware)) stats_.have_firmware_status = true;
         continue;
       }
-      if (f.type == wire::MsgType::error) {
+      if (f.type == wire::MsgType::error && !options_.fault_run) {
         wire::ErrorReport e;
         if (wire::decode_payload(f, e) && e.code != wire::ErrorCode::bad_config) {
           fail("the firmware reported " + describe(e) + " while the host waited for " + waiting_for);
@@ -359,6 +359,39 @@ wire::FrameView Session::receive(std::chrono::milliseconds timeout, const char* 
     }
     pending_.assign(buf.begin(), buf.begin() + n);
   }
+}
+
+FaultyTick Session::step_faulty(const wire::SensorFrame& in, Link link) {
+  const auto t0 = std::chrono::steady_clock::now();
+  FaultyTick got;
+  std::array<std::uint8_t, wire::kMaxEncoded> buf{};
+  const std::size_t n = wire::encode_frame(in, tx_seq_, buf.data(), buf.size());
+  tx_seq_ = static_cast<std::uint16_t>(tx_seq_ + 1u);
+  if (link == Link::drop) return got;  // lost on the way: the firmware sees the gap next tick
+  if (link == Link::corrupt) {
+    std::uint8_t& b = buf[n / 2];  // a payload byte; never the frame delimiter
+    b = static_cast<std::uint8_t>((b ^ 0x10u) != 0u ? b ^ 0x10u : b ^ 0x20u);
+  }
+  write_all(buf.data(), n);
+  const std::string what = "the answer to tick " + std::to_string(in.tick);
+  for (;;) {
+    const wire::FrameView f = receive(options_.tick_timeout, what.c_str());
+    wire::ErrorReport e;
+    wire::ActuatorFrame out;
+    if (wire::decode_payload(f, e)) {
+      got.reports.push_back(e);
+      if (link == Link::corrupt && e.code == wire::ErrorCode::corrupted) break;  // no tick runs on it
+    } else if (wire::decode_payload(f, out)) {
+      if (out.tick != in.tick) fail("actuator frame for tick " + std::to_string(out.tick) + " answered tick " + std::to_string(in.tick));
+      got.frame = out;
+      break;
+    } else {
+      fail("expected " + what + ", got message type " + std::to_string(int(f.type)));
+    }
+  }
+  stats_.wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ++stats_.ticks;
+  return got;
 }
 
 wire::ActuatorFrame Session::step(const wire::SensorFrame& in) {

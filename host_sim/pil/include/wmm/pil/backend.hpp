@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "wmm/pil/fault_events.hpp"
 #include "wmm/pil/session.hpp"
 #include "wmm/sim/backend.hpp"
 #include "wmm/sim/scenario.hpp"
@@ -17,10 +18,14 @@ std::string default_firmware();
 class PilBackend final : public sim::ControllerBackend {
  public:
   PilBackend(const core::Config& config, const Options& options);
+  // A scenario with faults makes a fault run (Options::fault_run): the firmware may stop, and
+  // what it reports becomes events. tick_overrun faults need sitl (QEMU's time is host time).
   PilBackend(const sim::Scenario& sc, const Options& options);
   ~PilBackend() override;
   [[nodiscard]] std::string name() const override { return "pil"; }
   sim::TickOutput step(const sim::TickInput& in) override;
+  [[nodiscard]] bool has_supervisor() const override { return true; }
+  std::vector<sim::FirmwareEvent> take_events() override { return trace_.take_events(); }
   [[nodiscard]] const Session& session() const { return session_; }
 
   // "pil: 6001 ticks in 12.3 s = 488 ticks/s; firmware stack 1234 B, worst tick 56 µs".
@@ -28,10 +33,11 @@ class PilBackend final : public sim::ControllerBackend {
 
  private:
   Session session_;
+  FirmwareTrace trace_;
 };
 
 // Frame ↔ core words (the firmware's view of a tick).
-wire::SensorFrame to_sensor_frame(std::uint32_t tick, const core::Inputs& in);
+wire::SensorFrame to_sensor_frame(std::uint32_t tick, const core::Inputs& in, std::uint8_t valid = wire::kValidAll);
 core::Outputs to_outputs(const wire::ActuatorFrame& f);
 
 // wmm-sim integration: `wmm-sim run SCENARIO --out DIR --pil [--firmware ELF]`. Registers

@@ -6,6 +6,7 @@
 // dying outright (PR_SET_PDEATHSIG in the child).
 #include <chrono>
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -36,6 +37,15 @@ struct Options {
   std::chrono::milliseconds tick_timeout{2'000};    // one actuator frame
   std::string log_path;                  // QEMU's stdout/stderr; empty: a file in the temp folder
   InjectedFault inject{};
+  // A fault run (docs/faults.md): the firmware may leave tracking and report errors; step_faulty()
+  // returns them instead of failing.
+  bool fault_run = false;
+};
+
+// What one tick of a fault run brought back.
+struct FaultyTick {
+  std::vector<wire::ErrorReport> reports;    // in the order the firmware sent them
+  std::optional<wire::ActuatorFrame> frame;  // none: the firmware did not run a tick
 };
 
 // Every failure of the link or the firmware, with what happened and where.
@@ -74,8 +84,14 @@ class Session {
   // One lockstep tick; throws Error on a timeout, a corrupted/lost/duplicated frame, an error
   // report from the firmware, or a firmware that is not tracking.
   wire::ActuatorFrame step(const wire::SensorFrame& in);
+  // One tick of a fault run (Options::fault_run): the frame is sent, lost (drop) or sent with a
+  // flipped bit (corrupt); any state is accepted. A corrupted frame is answered by an
+  // ErrorReport only, a lost one by nothing.
+  enum class Link { ok, corrupt, drop };
+  FaultyTick step_faulty(const wire::SensorFrame& in, Link link);
 
   [[nodiscard]] const Stats& stats() const { return stats_; }
+  [[nodiscard]] const Options& options() const { return options_; }
   [[nodiscard]] const std::string& build_id() const { return build_id_; }
   [[nodiscard]] const std::string& log_path() const { return log_path_; }
 
