@@ -118,3 +118,23 @@ add_test(NAME firmware.board_stub_tampered_log_fails
 set_tests_properties(firmware.board_stub_tampered_log_fails PROPERTIES TIMEOUT 30 LABELS "qemu;replay"
   FIXTURES_REQUIRED board_stub_log
   PASS_REGULAR_EXPRESSION "MISMATCH: first diverging tick 300 \\(record at byte offset [0-9]+\\), fields: theta2_dot.*1 of [0-9]+ ticks differ.*rc=1")
+
+# Fault runs (docs/faults.md): the image under QEMU reaches the same states, on the same ticks,
+# with the same set-points and reports, as its lockstep node in-process (the fault table's sitl).
+set(_wmm_sim ${WMM_HOST_BUILD_DIR}/host_sim/wmm-sim)
+foreach(case "seam-lost" "encoder-stuck" "servo-stuck" "bad-reference" "platform-blocked"
+             "frame-drop;paper-straight" "frame-corrupt;paper-straight")
+  list(GET case 0 name)
+  list(LENGTH case n)
+  if(n EQUAL 2)
+    list(GET case 1 base)
+    set(_args ${_scenarios}/${base}.json --faults ${_scenarios}/faults/${name}.faults.json)
+  else()
+    set(_args ${_scenarios}/faults/${name}.json)
+  endif()
+  add_test(NAME pil.faults.${name}
+    COMMAND /bin/sh ${CMAKE_CURRENT_SOURCE_DIR}/pil_fault_compare.sh ${_wmm_sim} $<TARGET_FILE:wmm_qemu>
+            ${CMAKE_CURRENT_BINARY_DIR}/pil-faults/${name} ${_args})
+  set_tests_properties(pil.faults.${name} PROPERTIES
+    TIMEOUT 120 LABELS "qemu;pil" PASS_REGULAR_EXPRESSION "SITL and PIL identical: final state (safe_stop|fault)")
+endforeach()

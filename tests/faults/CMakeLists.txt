@@ -1,0 +1,27 @@
+# The fault table of docs/faults.md: one test per row, each a closed-loop run of the paper
+# scenario with the firmware's lockstep node in-process (the sitl backend).
+if(NOT TARGET wmm_pil)
+  return()
+endif()
+add_executable(fault_tests fault_table_test.cpp fault_file_test.cpp)
+target_link_libraries(fault_tests PRIVATE wmm_pil GTest::gtest_main)
+target_compile_definitions(fault_tests PRIVATE WMM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+wmm_strict(fault_tests)
+gtest_discover_tests(fault_tests TEST_PREFIX faults. DISCOVERY_TIMEOUT 30)
+
+# The command line: a fault scenario, a wmm-faults/1 file, and a core-only backend refusing faults.
+set(_sim $<TARGET_FILE:wmm-sim>)
+set(_sc ${CMAKE_SOURCE_DIR}/scenarios)
+add_test(NAME faults.cli.scenario_faults
+  COMMAND ${_sim} run ${_sc}/faults/seam-lost.json --out ${CMAKE_CURRENT_BINARY_DIR}/seam-lost -c sitl)
+set_tests_properties(faults.cli.scenario_faults PROPERTIES
+  PASS_REGULAR_EXPRESSION "supervisor: final state safe_stop, 3 events: tick 0 state tracking; tick 1005 error fault[^;]*: sensor_invalid")
+add_test(NAME faults.cli.faults_file
+  COMMAND ${_sim} run ${_sc}/paper-straight.json --out ${CMAKE_CURRENT_BINARY_DIR}/frame-drop -c sitl
+          --faults ${_sc}/faults/frame-drop.faults.json)
+set_tests_properties(faults.cli.faults_file PROPERTIES
+  PASS_REGULAR_EXPRESSION "supervisor: final state fault, [0-9]+ events: tick 0 state tracking; tick 300 no actuator frame; tick 301 error sequence gap")
+add_test(NAME faults.cli.fixed_refuses
+  COMMAND ${_sim} run ${_sc}/faults/seam-lost.json --out ${CMAKE_CURRENT_BINARY_DIR}/refused -c fixed)
+set_tests_properties(faults.cli.fixed_refuses PROPERTIES
+  PASS_REGULAR_EXPRESSION "fault seam_invalid needs the firmware's supervisor: run with --controller sitl or --pil")
