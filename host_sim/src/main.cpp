@@ -82,6 +82,9 @@ int run_command(const RunArgs& a) {
   std::optional<PendingFile> log_file;
   std::optional<wmm::replay::LogWriter> log_writer;
   if (!a.log.empty()) {
+    if (!backend->can_log()) {
+      throw std::invalid_argument("--log: the host cannot see what the image under QEMU used in a fault run; use -c sitl (the same firmware code) for a fault run's log");
+    }
     log_file.emplace(a.log);
     wmm::wire::LogHeader h;
     h.config = core_config(sc);
@@ -104,7 +107,7 @@ int run_command(const RunArgs& a) {
     opt.on_tick = [&](const TickInput& in, const TickOutput& out) {
       if (recorder) recorder->write(in);
 #ifdef WMM_SIM_HAVE_LOG
-      if (log_writer) {
+      if (log_writer && out.answered) {  // a tick the firmware did not run has no record (a gap)
         if (!out.raw) throw std::invalid_argument("--log needs a fixed-point backend (fixed or pil), not " + a.controller);
         const RawOutputs& r = *out.raw;
         wmm::core::Outputs o;
@@ -123,9 +126,14 @@ int run_command(const RunArgs& a) {
         o.used.a2 = wmm::core::Ratio::from_raw(r.a2);
         o.flags = r.flags;
         o.saturations = r.saturations;
-        // The ideal plant has no encoders: counts 0, declared current (as the PIL sensor frames).
-        log_writer->write(wmm::wire::make_log_record(in.tick, quantize_inputs(in), {0, 0}, wmm::wire::kValidAll, o, true,
-                                                     out.fw_state, out.fw_flags));
+        // The firmware's own record where the backend has it (sitl); else built here: the ideal
+        // plant has no encoders, counts 0, declared current (as the PIL sensor frames).
+        if (const auto own = backend->log_record()) {
+          log_writer->write(*own);
+        } else {
+          log_writer->write(wmm::wire::make_log_record(in.tick, quantize_inputs(in), {0, 0}, wmm::wire::kValidAll, o,
+                                                       true, out.fw_state, out.fw_flags));
+        }
       }
 #endif
     };

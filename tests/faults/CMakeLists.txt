@@ -25,3 +25,14 @@ add_test(NAME faults.cli.fixed_refuses
   COMMAND ${_sim} run ${_sc}/faults/seam-lost.json --out ${CMAKE_CURRENT_BINARY_DIR}/refused -c fixed)
 set_tests_properties(faults.cli.fixed_refuses PROPERTIES
   PASS_REGULAR_EXPRESSION "fault seam_invalid needs the firmware's supervisor: run with --controller sitl or --pil")
+
+# The log records the event: a fault run's flight-recorder log (the node's own records, with the
+# held seam reading of the ride-through) replays bit for bit and its summary lists the stop.
+if(TARGET wmm-replay)
+  set(_log ${CMAKE_CURRENT_BINARY_DIR}/seam-lost.wmmlog)
+  add_test(NAME faults.cli.log_replays
+    COMMAND /bin/sh -c "\"$1\" run \"$2\" --out \"$3\" -c sitl -q --log \"$4\" && \"$5\" \"$4\" && \"$5\" summary \"$4\""
+            sh ${_sim} ${_sc}/faults/seam-lost.json ${CMAKE_CURRENT_BINARY_DIR}/seam-lost-log ${_log} $<TARGET_FILE:wmm-replay>)
+  set_tests_properties(faults.cli.log_replays PROPERTIES
+    PASS_REGULAR_EXPRESSION "replay: 1005 ticks, 17 fields each: outputs match the log bit for bit.*tick 500: sensor invalid.*tick 1005: state tracking -> safe_stop")
+endif()

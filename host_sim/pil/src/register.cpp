@@ -28,6 +28,7 @@ class ReportingBackend final : public wmm::sim::ControllerBackend {
   wmm::sim::TickOutput step(const wmm::sim::TickInput& in) override { return pil_.step(in); }
   [[nodiscard]] std::string build_id() const override { return pil_.session().build_id(); }
   [[nodiscard]] bool has_supervisor() const override { return pil_.has_supervisor(); }
+  [[nodiscard]] bool can_log() const override { return pil_.can_log(); }
   std::vector<wmm::sim::FirmwareEvent> take_events() override { return pil_.take_events(); }
 
  private:

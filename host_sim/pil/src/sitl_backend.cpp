@@ -121,4 +121,12 @@ sim::TickOutput SitlBackend::step(const sim::TickInput& in) {
 
 std::vector<sim::FirmwareEvent> SitlBackend::take_events() { return impl_->trace.take_events(); }
 
+std::optional<wire::LogRecord> SitlBackend::log_record() const {
+  const auto& app = impl_->node.app();
+  const wire::ActuatorFrame& f = app.frame();
+  // As the board's flight recorder: the plant's encoders stay on the host, counts 0.
+  return wire::make_log_record(f.tick, app.last_inputs(), {0, 0}, app.last_sensor_valid(), app.last_outputs(),
+                               app.last_stepped(), f.state, f.fw_flags);
+}
+
 }  // namespace wmm::pil

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "wmm/wire/log.hpp"
+
 namespace wmm::sim {
 
 // What the controller receives at t_k (section 4 of the control-law spec), in SI units.
@@ -64,6 +66,12 @@ class ControllerBackend {
   [[nodiscard]] virtual bool has_supervisor() const { return false; }
   // Events since the last call, in order.
   virtual std::vector<FirmwareEvent> take_events() { return {}; }
+  // The firmware's own flight-recorder record of the last tick (wire/log.hpp: what its core
+  // saw, e.g. a held seam reading), where the backend can see it (sitl); none otherwise.
+  [[nodiscard]] virtual std::optional<wire::LogRecord> log_record() const { return std::nullopt; }
+  // False when the host cannot write a faithful log for this run (a PIL fault run: the image's
+  // inputs after ride-through are not visible to the host).
+  [[nodiscard]] virtual bool can_log() const { return true; }
 };
 
 }  // namespace wmm::sim

@@ -25,6 +25,7 @@ class PilBackend final : public sim::ControllerBackend {
   [[nodiscard]] std::string name() const override { return "pil"; }
   sim::TickOutput step(const sim::TickInput& in) override;
   [[nodiscard]] bool has_supervisor() const override { return true; }
+  [[nodiscard]] bool can_log() const override { return !session_.options().fault_run; }
   std::vector<sim::FirmwareEvent> take_events() override { return trace_.take_events(); }
   [[nodiscard]] const Session& session() const { return session_; }
 

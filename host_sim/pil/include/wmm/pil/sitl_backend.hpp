@@ -25,6 +25,7 @@ class SitlBackend final : public sim::ControllerBackend {
   [[nodiscard]] std::string build_id() const override { return "wmm-sim sitl (wmm_qemu's lockstep node)"; }
   [[nodiscard]] bool has_supervisor() const override { return true; }
   std::vector<sim::FirmwareEvent> take_events() override;
+  [[nodiscard]] std::optional<wire::LogRecord> log_record() const override;
 
  private:
   struct Impl;
