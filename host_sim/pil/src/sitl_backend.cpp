@@ -1,12 +1,10 @@
 #include "wmm/pil/sitl_backend.hpp"
 
-#include <algorithm>
 #include <array>
-#include <cmath>
-#include <optional>
-#include <utility>
 #include <deque>
+#include <optional>
 #include <stdexcept>
+#include <utility>
 
 #include "wmm/fw/lockstep_node.hpp"
 #include "wmm/pil/backend.hpp"
