@@ -4,12 +4,12 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 
+#include "wmm/sim/atomic_file.hpp"
 #include "wmm/sim/backends.hpp"
 #include "wmm/sim/cli.hpp"
 #ifdef WMM_SIM_HAVE_FIXED
@@ -35,24 +35,6 @@ struct RunArgs {
   bool quiet = false;
 };
 
-// Files are written under a temporary name and renamed once everything succeeded.
-struct PendingFile {
-  fs::path final_path, temp_path;
-  explicit PendingFile(const fs::path& p) : final_path(p), temp_path(p.string() + ".part") {}
-  ~PendingFile() {
-    std::error_code ec;
-    fs::remove(temp_path, ec);
-  }
-  void commit() { fs::rename(temp_path, final_path); }
-};
-
-void write_text(const fs::path& p, const std::string& text) {
-  std::ofstream o(p, std::ios::binary | std::ios::trunc);
-  o << text;
-  o.close();
-  if (!o) throw std::runtime_error(p.string() + ": write failed");
-}
-
 int run_command(const RunArgs& a) {
   Scenario sc = load_scenario(a.scenario);
   if (a.wheel_law == "paper") sc.wheel_law = WheelLaw::paper;
@@ -62,6 +44,7 @@ int run_command(const RunArgs& a) {
   if (a.substeps < 1) throw std::invalid_argument("--substeps must be >= 1");
 
   fs::create_directories(a.out_dir);
+  // Every output under NAME.part until the run has succeeded (wmm/sim/atomic_file.hpp).
   PendingFile trace(fs::path(a.out_dir) / "trace.csv");
   PendingFile summary(fs::path(a.out_dir) / "summary.json");
   std::optional<PendingFile> record;
@@ -69,7 +52,7 @@ int run_command(const RunArgs& a) {
   std::optional<InputRecorder> recorder;
   if (!a.record_inputs.empty()) {
     record.emplace(a.record_inputs);
-    recorder.emplace(record->temp_path.string(), sc);
+    recorder.emplace(record->temp_path().string(), sc);
   }
 #else
   if (!a.record_inputs.empty()) throw std::invalid_argument("--record-inputs needs the fixed-point core, not built in");
@@ -86,13 +69,13 @@ int run_command(const RunArgs& a) {
     // PIL: the firmware's identity; in-process backends: this program's.
     const std::string id = a.controller == "pil" ? backend->build_id() : std::string("wmm-sim ") + WMM_BUILD_REV;
     for (std::size_t i = 0; i < id.size() && i < h.build_id.size(); ++i) h.build_id[i] = id[i];
-    log_writer.emplace(log_file->temp_path.string(), h);
+    log_writer.emplace(log_file->temp_path().string(), h);
   }
 #else
   if (!a.log.empty()) throw std::invalid_argument("--log needs the fixed-point core, not built in");
 #endif
 
-  TraceWriter writer(trace.temp_path.string());
+  TraceWriter writer(trace.temp_path().string());
   RunOptions opt;
   opt.substeps = a.substeps;
   opt.on_row = [&writer](const TraceRow& r) { writer.write(r); };
@@ -150,7 +133,7 @@ int run_command(const RunArgs& a) {
 #ifdef WMM_SIM_HAVE_LOG
   if (log_writer) log_writer->close();
 #endif
-  write_text(summary.temp_path, summary_json(s));
+  summary.write(summary_json(s));
 
   trace.commit();
   summary.commit();
@@ -159,7 +142,7 @@ int run_command(const RunArgs& a) {
   if (log_file) log_file->commit();
 #endif
   std::cout << summary_table(s);
-  if (!a.quiet) std::cerr << "wmm-sim: wrote " << trace.final_path.string() << " and " << summary.final_path.string() << "\n";
+  if (!a.quiet) std::cerr << "wmm-sim: wrote " << trace.path().string() << " and " << summary.path().string() << "\n";
   return 0;
 }
 

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "wmm/sim/atomic_file.hpp"
 #include "wmm/sim/sweep.hpp"
 #include "wmm/sim/sweep_cli.hpp"
 
@@ -29,21 +30,6 @@ struct State {
   CLI::App* sweep = nullptr;
   CLI::App* merge = nullptr;
 };
-
-void write_atomically(const fs::path& p, const std::string& text) {
-  const fs::path tmp = p.string() + ".part";
-  {
-    std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
-    o << text;
-    o.close();
-    if (!o) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw std::runtime_error(p.string() + ": write failed");
-    }
-  }
-  fs::rename(tmp, p);
-}
 
 std::string read_text(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -111,8 +97,8 @@ int sweep_command(const State& a) {
   meta["seconds"] = secs;
   meta["runs_per_second"] = secs > 0 ? static_cast<double>(rows.size()) / secs : 0.0;
   fs::create_directories(a.out_dir);
-  write_atomically(fs::path(a.out_dir) / "runs.csv", csv);
-  write_atomically(fs::path(a.out_dir) / "sweep.json", meta.dump(2) + "\n");
+  write_file_atomically(fs::path(a.out_dir) / "runs.csv", csv);
+  write_file_atomically(fs::path(a.out_dir) / "sweep.json", meta.dump(2) + "\n");
   std::printf("sweep %s: %zu runs (shard %llu/%llu of %llu) on %u threads in %.1f s, %.1f runs/s; converged %llu (%.1f %%), failed %llu\n",
               spec.base.name.c_str(), rows.size(), static_cast<unsigned long long>(opt.shard),
               static_cast<unsigned long long>(opt.shards), static_cast<unsigned long long>(spec.runs()), jobs, secs,
@@ -182,8 +168,8 @@ int merge_command(const State& a) {
   meta["runs_per_second"] = seconds > 0 ? static_cast<double>(rows.size()) / seconds : 0.0;
   meta["merged_from"] = a.merge_in;
   fs::create_directories(a.merge_out);
-  write_atomically(fs::path(a.merge_out) / "runs.csv", out);
-  write_atomically(fs::path(a.merge_out) / "sweep.json", meta.dump(2) + "\n");
+  write_file_atomically(fs::path(a.merge_out) / "runs.csv", out);
+  write_file_atomically(fs::path(a.merge_out) / "sweep.json", meta.dump(2) + "\n");
   std::printf("merged %zu shards: %zu runs, converged %llu\n", a.merge_in.size(), rows.size(),
               static_cast<unsigned long long>(converged));
   return 0;

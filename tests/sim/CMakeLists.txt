@@ -17,3 +17,11 @@ if(TARGET core_replay)
   add_dependencies(sim_tests core_replay)
 endif()
 gtest_discover_tests(sim_tests TEST_PREFIX "sim." DISCOVERY_TIMEOUT 30)
+# A run that fails midway (full disk, SIGKILL) leaves the earlier complete outputs as they were.
+if(TARGET wmm-replay)
+  add_test(NAME sim.no_partial_outputs
+    COMMAND /bin/sh ${CMAKE_CURRENT_SOURCE_DIR}/no_partial_outputs.sh $<TARGET_FILE:wmm-sim> $<TARGET_FILE:wmm-replay>
+            ${CMAKE_SOURCE_DIR}/scenarios ${CMAKE_CURRENT_BINARY_DIR}/tmp/no_partial_outputs)
+  set_tests_properties(sim.no_partial_outputs PROPERTIES TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "no partial outputs: 4 failed runs, every earlier output intact")
+endif()

@@ -2,13 +2,13 @@
 // QEMU (PIL), and requires identical RawOutputs on every tick. Exit 0 only if all match.
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "wmm/pil/backend.hpp"
+#include "wmm/sim/atomic_file.hpp"
 #include "wmm/sim/backends.hpp"
 #include "wmm/sim/core_config.hpp"
 #include "wmm/sim/runner.hpp"
@@ -29,16 +29,16 @@ std::vector<RawOutputs> collect(const wmm::sim::Scenario& sc, wmm::sim::Controll
 }
 
 void write_raw(const std::string& path, const std::vector<RawOutputs>& v) {
-  std::ofstream f(path);
-  f << "tick,theta1_dot,theta2_dot,theta3_dot,v_P,omega_P,omega_rw,omega_lw,e4,e5,e6,L1,L2,L3,a1,a2,flags,saturations\n";
-  for (std::size_t k = 0; k < v.size(); ++k) {
-    const RawOutputs& r = v[k];
-    f << k << ',' << r.theta_dot[0] << ',' << r.theta_dot[1] << ',' << r.theta_dot[2] << ',' << r.v_P << ','
-      << r.omega_P << ',' << r.omega_rw << ',' << r.omega_lw << ',' << r.e4 << ',' << r.e5 << ',' << r.e6 << ','
-      << r.links[0] << ',' << r.links[1] << ',' << r.links[2] << ',' << r.a1 << ',' << r.a2 << ',' << r.flags << ','
-      << r.saturations << '\n';
-  }
-  if (!f) throw std::runtime_error("cannot write " + path);
+  wmm::sim::stream_file_atomically(path, [&v](std::ostream& f) {
+    f << "tick,theta1_dot,theta2_dot,theta3_dot,v_P,omega_P,omega_rw,omega_lw,e4,e5,e6,L1,L2,L3,a1,a2,flags,saturations\n";
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      const RawOutputs& r = v[k];
+      f << k << ',' << r.theta_dot[0] << ',' << r.theta_dot[1] << ',' << r.theta_dot[2] << ',' << r.v_P << ','
+        << r.omega_P << ',' << r.omega_rw << ',' << r.omega_lw << ',' << r.e4 << ',' << r.e5 << ',' << r.e6 << ','
+        << r.links[0] << ',' << r.links[1] << ',' << r.links[2] << ',' << r.a1 << ',' << r.a2 << ',' << r.flags << ','
+        << r.saturations << '\n';
+    }
+  });
 }
 
 }  // namespace

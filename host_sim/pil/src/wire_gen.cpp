@@ -4,8 +4,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <string_view>
 #include <vector>
 
+#include "wmm/sim/atomic_file.hpp"
 #include "wmm/sim/core_config.hpp"
 #include "wmm/wire/frame.hpp"
 
@@ -33,11 +35,7 @@ int main(int argc, char** argv) {
       f.v_R = core::Speed::from(0.0075).raw();
       put(w::encode_frame(f, seq++, buf, sizeof buf));
     }
-    std::FILE* fp = std::fopen(argv[3], "wb");
-    if (fp == nullptr || std::fwrite(out.data(), 1, out.size(), fp) != out.size() || std::fclose(fp) != 0) {
-      std::fprintf(stderr, "wmm-wire-gen: cannot write '%s'\n", argv[3]);
-      return 2;
-    }
+    wmm::sim::write_file_atomically(argv[3], std::string_view(reinterpret_cast<const char*>(out.data()), out.size()));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wmm-wire-gen: %s\n", e.what());
     return 2;

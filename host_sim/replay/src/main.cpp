@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -16,6 +15,7 @@
 
 #include "wmm/replay/log_io.hpp"
 #include "wmm/replay/replay.hpp"
+#include "wmm/sim/atomic_file.hpp"
 #include "wmm/sim/quantize.hpp"
 
 #ifndef WMM_REPLAY_PLOT_SCRIPT
@@ -97,28 +97,26 @@ struct ReplayArgs {
 };
 
 void write_trace(const std::string& path, const LogContents& c, const ReplayResult& base, const ReplayResult* whatif) {
-  std::ofstream o(path, std::ios::trunc);
-  if (!o) throw std::runtime_error(path + ": cannot open for writing");
-  const char* second = whatif != nullptr ? "whatif" : "replay";
-  o << "tick,t";
-  for (const char* f : kFieldNames) o << ',' << f << "_log," << f << '_' << second << ',' << f << "_diff";
-  o << ",match\n";
-  o.precision(17);
-  const ReplayResult& r = whatif != nullptr ? *whatif : base;
-  for (std::size_t k = 0; k < r.ticks.size(); ++k) {
-    const TickResult& t = r.ticks[k];
-    const wire::LogRecord& rec = c.records[t.record];
-    const FieldWords logged = fields_of(rec);
-    o << rec.tick << ',' << rec.tick * period_of(c, t.record);
-    for (std::size_t i = 0; i < kFields; ++i) {
-      const double a = field_value(i, logged[i]), b = field_value(i, t.replayed[i]);
-      o << ',' << a << ',' << b << ',' << (b - a);
+  sim::stream_file_atomically(path, [&](std::ostream& o) {
+    const char* second = whatif != nullptr ? "whatif" : "replay";
+    o << "tick,t";
+    for (const char* f : kFieldNames) o << ',' << f << "_log," << f << '_' << second << ',' << f << "_diff";
+    o << ",match\n";
+    o.precision(17);
+    const ReplayResult& r = whatif != nullptr ? *whatif : base;
+    for (std::size_t k = 0; k < r.ticks.size(); ++k) {
+      const TickResult& t = r.ticks[k];
+      const wire::LogRecord& rec = c.records[t.record];
+      const FieldWords logged = fields_of(rec);
+      o << rec.tick << ',' << rec.tick * period_of(c, t.record);
+      for (std::size_t i = 0; i < kFields; ++i) {
+        const double a = field_value(i, logged[i]), b = field_value(i, t.replayed[i]);
+        o << ',' << a << ',' << b << ',' << (b - a);
+      }
+      const bool match = k < base.ticks.size() && base.ticks[k].mismatch_mask == 0u;
+      o << ',' << (match ? 1 : 0) << '\n';
     }
-    const bool match = k < base.ticks.size() && base.ticks[k].mismatch_mask == 0u;
-    o << ',' << (match ? 1 : 0) << '\n';
-  }
-  o.close();
-  if (!o) throw std::runtime_error(path + ": write failed");
+  });
 }
 
 int replay_command(const ReplayArgs& a) {
@@ -138,16 +136,16 @@ int replay_command(const ReplayArgs& a) {
               << ": the core's state after a gap is not the logged one, mismatches there are expected\n";
   }
   if (!a.ticks_report.empty()) {
-    std::ofstream o(a.ticks_report, std::ios::trunc);
-    o << "tick";
-    for (const char* f : kFieldNames) o << ',' << f;
-    o << '\n';
-    for (const auto& t : base.ticks) {
-      o << c.records[t.record].tick;
-      for (std::size_t i = 0; i < kFields; ++i) o << ',' << (((t.mismatch_mask >> i) & 1u) != 0u ? "differs" : "match");
+    sim::stream_file_atomically(a.ticks_report, [&](std::ostream& o) {
+      o << "tick";
+      for (const char* f : kFieldNames) o << ',' << f;
       o << '\n';
-    }
-    if (!o) throw std::runtime_error(a.ticks_report + ": write failed");
+      for (const auto& t : base.ticks) {
+        o << c.records[t.record].tick;
+        for (std::size_t i = 0; i < kFields; ++i) o << ',' << (((t.mismatch_mask >> i) & 1u) != 0u ? "differs" : "match");
+        o << '\n';
+      }
+    });
   }
   if (base.first_mismatch) {
     const TickResult& t = base.ticks[*base.first_mismatch];
@@ -234,27 +232,25 @@ int replay_command(const ReplayArgs& a) {
 int decode_command(const std::string& path, const std::string& csv) {
   LogContents c;
   if (const int rc = load(path, c); rc != 0) return rc;
-  std::ofstream o(csv, std::ios::trunc);
-  if (!o) throw std::runtime_error(csv + ": cannot open for writing");
-  o.precision(17);
-  o << "t,e1,e2,e3,e4,e5,e6,L1_hat,L2_hat,L3_hat,r_hat,b_hat,theta1,theta2,theta3,theta1_dot_cmd,theta2_dot_cmd,"
-       "theta3_dot_cmd,v_P_cmd,omega_P_cmd,omega_rw_cmd,omega_lw_cmd,tick,v_R,omega_R,wheel_count_r,wheel_count_l,valid,"
-       "state,core_flags,saturations,fw_flags,core_stepped\n";
-  auto q = [](std::int32_t raw, int f) { return std::ldexp(static_cast<double>(raw), -f); };
-  for (std::size_t k = 0; k < c.records.size(); ++k) {
-    const wire::LogRecord& r = c.records[k];
-    const double a1 = q(r.a1, 24), a2 = q(r.a2, 24);
-    o << r.tick * period_of(c, k) << ',' << q(r.e1, 33) << ',' << q(r.e2, 33) << ',' << q(r.e3, 28) << ',' << q(r.e4, 29)
-      << ',' << q(r.e5, 29) << ',' << q(r.e6, 28) << ',' << q(r.links[0], 29) << ',' << q(r.links[1], 29) << ','
-      << q(r.links[2], 29) << ',' << (a1 != 0 ? 1 / a1 : 0.0) << ',' << (a1 != 0 ? a2 / a1 : 0.0) << ',' << q(r.theta[0], 28)
-      << ',' << q(r.theta[1], 28) << ',' << q(r.theta[2], 28) << ',' << q(r.theta_dot[0], 26) << ',' << q(r.theta_dot[1], 26)
-      << ',' << q(r.theta_dot[2], 26) << ',' << q(r.v_P, 28) << ',' << q(r.omega_P, 26) << ',' << q(r.omega_rw, 24) << ','
-      << q(r.omega_lw, 24) << ',' << r.tick << ',' << q(r.v_R, 28) << ',' << q(r.omega_R, 26) << ',' << r.wheel_counts[0]
-      << ',' << r.wheel_counts[1] << ',' << int(r.valid) << ',' << int(r.state) << ',' << r.core_flags << ','
-      << r.saturations << ',' << r.fw_flags << ',' << ((r.log_flags & wire::kLogCoreStepped) != 0 ? 1 : 0) << '\n';
-  }
-  o.close();
-  if (!o) throw std::runtime_error(csv + ": write failed");
+  sim::stream_file_atomically(csv, [&](std::ostream& o) {
+    o.precision(17);
+    o << "t,e1,e2,e3,e4,e5,e6,L1_hat,L2_hat,L3_hat,r_hat,b_hat,theta1,theta2,theta3,theta1_dot_cmd,theta2_dot_cmd,"
+         "theta3_dot_cmd,v_P_cmd,omega_P_cmd,omega_rw_cmd,omega_lw_cmd,tick,v_R,omega_R,wheel_count_r,wheel_count_l,valid,"
+         "state,core_flags,saturations,fw_flags,core_stepped\n";
+    auto q = [](std::int32_t raw, int f) { return std::ldexp(static_cast<double>(raw), -f); };
+    for (std::size_t k = 0; k < c.records.size(); ++k) {
+      const wire::LogRecord& r = c.records[k];
+      const double a1 = q(r.a1, 24), a2 = q(r.a2, 24);
+      o << r.tick * period_of(c, k) << ',' << q(r.e1, 33) << ',' << q(r.e2, 33) << ',' << q(r.e3, 28) << ',' << q(r.e4, 29)
+        << ',' << q(r.e5, 29) << ',' << q(r.e6, 28) << ',' << q(r.links[0], 29) << ',' << q(r.links[1], 29) << ','
+        << q(r.links[2], 29) << ',' << (a1 != 0 ? 1 / a1 : 0.0) << ',' << (a1 != 0 ? a2 / a1 : 0.0) << ',' << q(r.theta[0], 28)
+        << ',' << q(r.theta[1], 28) << ',' << q(r.theta[2], 28) << ',' << q(r.theta_dot[0], 26) << ',' << q(r.theta_dot[1], 26)
+        << ',' << q(r.theta_dot[2], 26) << ',' << q(r.v_P, 28) << ',' << q(r.omega_P, 26) << ',' << q(r.omega_rw, 24) << ','
+        << q(r.omega_lw, 24) << ',' << r.tick << ',' << q(r.v_R, 28) << ',' << q(r.omega_R, 26) << ',' << r.wheel_counts[0]
+        << ',' << r.wheel_counts[1] << ',' << int(r.valid) << ',' << int(r.state) << ',' << r.core_flags << ','
+        << r.saturations << ',' << r.fw_flags << ',' << ((r.log_flags & wire::kLogCoreStepped) != 0 ? 1 : 0) << '\n';
+    }
+  });
   std::cout << "decode: " << c.records.size() << " records → " << csv << "\n";
   return c.frame_errors != 0 || !c.gaps.empty() ? 2 : 0;
 }
