@@ -57,9 +57,13 @@ struct BoardHal {
   st::GpioOutput<> torch;
 };
 
+// Shared with SysTick_Handler (set by main before the interrupt is enabled): the ISR reaches the
+// inner loop and the tick only through these.
+// NOLINTBEGIN(cppcoreguidelines-avoid-non-const-global-variables)
 st::ClockResult g_clock;
 st::SysTickTimer<>* g_tick = nullptr;
 Wheels* g_wheels = nullptr;
+// NOLINTEND(cppcoreguidelines-avoid-non-const-global-variables)
 
 }  // namespace
 
@@ -98,7 +102,7 @@ int main() {
   board.joints.start();
 
   st::DwtCycleCounter<> cycles(st::block<st::DwtRegs>(st::addr::kDwt),
-                               *reinterpret_cast<st::Reg*>(st::addr::kDemcr));
+                               st::block<st::Reg>(st::addr::kDemcr));
   cycles.start();
   static hal::HostLink<st::Usart<>> link(host_uart);
   fw::SupervisorLimits limits;

@@ -99,7 +99,7 @@ struct StubWheelModel {
   std::array<float, 2> speed{};                    // rad/s
   std::array<float, 2> position{};                 // counts, not rounded
 };
-inline StubWheelModel g_stub_wheels;
+inline StubWheelModel g_stub_wheels;  // NOLINT(cppcoreguidelines-avoid-non-const-global-variables): the stub plant both stub backends (PWM in, encoders out) share, as the real wheels are
 
 class StubPwm {
  public:

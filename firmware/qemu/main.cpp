@@ -3,6 +3,8 @@
 // frame out). The link is USART1, or semihosting files when QEMU's semihosting command line
 // reads "wmm semihost IN OUT" (the faster transport). QEMU does not model the RCC, so there
 // is no clock set-up to do.
+#include <array>
+#include <cstdint>
 #include <cstring>
 
 #include "semihosting.hpp"
@@ -110,7 +112,7 @@ class SleepingUsart {
   void start() {
     asm volatile("cpsid i" ::: "memory");
     u_.enable_rx_interrupt();
-    *kNvicIser1 = kUsart1Bit;
+    st::block<st::Reg>(kNvicIser1) = kUsart1Bit;
     static st::SysTickTimer<> wake(st::block<st::SysTickRegs>(st::addr::kSysTick), kQemuSysclkHz);
     wake.start(100);  // its handler never runs (PRIMASK): the pending exception only wakes WFI
   }
@@ -118,18 +120,16 @@ class SleepingUsart {
   [[nodiscard]] std::uint32_t overruns() const { return u_.overruns(); }
   bool read(std::uint8_t& b) {
     if (u_.read(b)) return true;
-    *kNvicIcpr1 = kUsart1Bit;  // forget the last byte's wake-up...
-    *kScbIcsr = kPendStClr;    // ...and the last SysTick's...
+    st::block<st::Reg>(kNvicIcpr1) = kUsart1Bit;  // forget the last byte's wake-up...
+    st::block<st::Reg>(kScbIcsr) = kPendStClr;    // ...and the last SysTick's...
     if (u_.read(b)) return true;  // ...but not one that came meanwhile
     asm volatile("dsb\n\twfi" ::: "memory");
     return u_.read(b);
   }
 
  private:
-  static inline volatile std::uint32_t* const kNvicIser1 = reinterpret_cast<volatile std::uint32_t*>(0xE000E104u);
-  static inline volatile std::uint32_t* const kNvicIcpr1 = reinterpret_cast<volatile std::uint32_t*>(0xE000E284u);
+  static constexpr std::uintptr_t kNvicIser1 = 0xE000E104u, kNvicIcpr1 = 0xE000E284u, kScbIcsr = 0xE000ED04u;
   static constexpr std::uint32_t kUsart1Bit = 1u << (37 - 32);  // USART1 is IRQ 37
-  static inline volatile std::uint32_t* const kScbIcsr = reinterpret_cast<volatile std::uint32_t*>(0xE000ED04u);
   static constexpr std::uint32_t kPendStClr = 1u << 25;
   static constexpr std::uint32_t kQemuSysclkHz = 168'000'000u;  // netduinoplus2 SYSCLK (SysTick core clock)
   st::Usart<>& u_;
@@ -137,8 +137,8 @@ class SleepingUsart {
 
 // "wmm semihost IN OUT": splits the command line in place; true if it asks for semihosting.
 bool semihost_paths(char* line, const char*& in, const char*& out) {
-  const char* words[4] = {};
-  int n = 0;
+  std::array<const char*, 4> words{};
+  std::size_t n = 0;
   for (char* p = line; *p != '\0' && n < 4;) {
     while (*p == ' ') *p++ = '\0';
     if (*p == '\0') break;
@@ -156,10 +156,10 @@ bool semihost_paths(char* line, const char*& in, const char*& out) {
 int main() {
   st::TimerCycleCounter<> cycles(st::block<st::TimRegs>(st::addr::kTim2));
   cycles.start();
-  static char cmdline[256];
+  static std::array<char, 256> cmdline{};
   const char* in = nullptr;
   const char* out = nullptr;
-  if (rt::semihost_cmdline(cmdline, sizeof cmdline) > 0 && semihost_paths(cmdline, in, out)) {
+  if (rt::semihost_cmdline(cmdline.data(), cmdline.size()) > 0 && semihost_paths(cmdline.data(), in, out)) {
     static hal::SemihostSerial serial(in, out);
     if (!serial.ok()) {
       rt::semihost_puts("wmm_qemu: cannot open the semihosting link files\n");

@@ -1,10 +1,15 @@
 // Reset handler and vector table for the STM32F405 (and QEMU's netduinoplus2).
+#include <array>
 #include <cstdint>
 
 extern "C" {
+// Defined by the linker script (netduinoplus2.ld) and the C runtime ABI, names and types included:
+// section bounds to copy, clear and walk, and the initial stack pointer.
+// NOLINTBEGIN(bugprone-reserved-identifier,cert-dcl37-c,cert-dcl51-cpp,cppcoreguidelines-avoid-non-const-global-variables,cppcoreguidelines-avoid-c-arrays)
 extern std::uint32_t _sidata, _sdata, _edata, _sbss, _ebss, _estack, _sstack;
 extern void (*__init_array_start[])();
 extern void (*__init_array_end[])();
+// NOLINTEND(bugprone-reserved-identifier,cert-dcl37-c,cert-dcl51-cpp,cppcoreguidelines-avoid-non-const-global-variables,cppcoreguidelines-avoid-c-arrays)
 int main();
 
 // The semihosting library overrides this for QEMU images; on the board, a stop is a hang
@@ -18,7 +23,8 @@ __attribute__((weak, noreturn)) void wmm_rt_exit(int) {
 void Default_Handler() {
   wmm_rt_exit(0x7f);
 }
-#define WMM_WEAK_HANDLER(name) void name() __attribute__((weak, alias("Default_Handler")))
+// A macro: alias() takes the handler's name as a string, and each handler needs a declaration of its own.
+#define WMM_WEAK_HANDLER(name) void name() __attribute__((weak, alias("Default_Handler")))  // NOLINT(cppcoreguidelines-macro-usage)
 WMM_WEAK_HANDLER(NMI_Handler);
 WMM_WEAK_HANDLER(HardFault_Handler);
 WMM_WEAK_HANDLER(MemManage_Handler);
@@ -39,35 +45,33 @@ constexpr std::uint32_t kStackPaint = 0x5AC4'5AC4u;
 
 [[noreturn]] void Reset_Handler() {
   // Paint the free RAM between .bss and the current stack pointer for the stack watermark.
-  std::uint32_t* sp;
+  const std::uint32_t* sp = nullptr;
   asm volatile("mov %0, sp" : "=r"(sp));
   for (std::uint32_t* p = &_sbss; p < sp - 16; ++p) *p = kStackPaint;
   for (std::uint32_t *src = &_sidata, *dst = &_sdata; dst < &_edata;) *dst++ = *src++;
   for (std::uint32_t* dst = &_sbss; dst < &_ebss;) *dst++ = 0;
 #if defined(__ARM_FP)
   // CPACR: full access to CP10/CP11 so that the FPU instructions do not fault.
-  *reinterpret_cast<volatile std::uint32_t*>(0xE000ED88u) |= (0xFu << 20);
+  volatile std::uint32_t& cpacr = *reinterpret_cast<volatile std::uint32_t*>(0xE000ED88u);  // NOLINT(cppcoreguidelines-pro-type-reinterpret-cast,performance-no-int-to-ptr): MMIO (the runtime does not use the HAL)
+  cpacr = cpacr | (0xFu << 20);
   asm volatile("dsb\n\tisb" ::: "memory");
 #endif
-  for (auto* f = __init_array_start; f < __init_array_end; ++f) (*f)();
-  wmm_rt_exit(main());
-  for (;;) {
-  }
+  for (auto* f = &__init_array_start[0]; f < &__init_array_end[0]; ++f) (*f)();
+  wmm_rt_exit(main());  // noreturn
 }
 
 // Bytes of stack ever used since reset: the deepest word no longer holding the paint.
 std::uint32_t wmm_rt_stack_used() {
   const std::uint32_t* p = &_ebss;
   while (p < &_estack && *p == kStackPaint) ++p;
-  return static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(&_estack) -
-                                    reinterpret_cast<std::uintptr_t>(p));
+  return static_cast<std::uint32_t>(sizeof(std::uint32_t) * static_cast<std::uintptr_t>(&_estack - p));
 }
 
 using Vector = void (*)();
 constexpr int kIrqCount = 82;
 
-__attribute__((section(".isr_vector"), used)) const Vector g_vectors[16 + kIrqCount] = {
-    reinterpret_cast<Vector>(&_estack),
+__attribute__((section(".isr_vector"), used)) const std::array<Vector, 16 + kIrqCount> g_vectors = {
+    reinterpret_cast<Vector>(&_estack),  // NOLINT(cppcoreguidelines-pro-type-reinterpret-cast): word 0 of the Cortex-M vector table is the initial stack pointer
     Reset_Handler,
     NMI_Handler,
     HardFault_Handler,

@@ -60,7 +60,7 @@ constexpr std::uintptr_t kSysTick = 0xE000'E010u, kDwt = 0xE000'1000u, kDemcr = 
 
 template <class T>
 T& block(std::uintptr_t a) {
-  return *reinterpret_cast<T*>(a);  // NOLINT(cppcoreguidelines-pro-type-reinterpret-cast): MMIO, the one place an address becomes a register block
+  return *reinterpret_cast<T*>(a);  // NOLINT(cppcoreguidelines-pro-type-reinterpret-cast,performance-no-int-to-ptr): MMIO, the one place an address becomes a register block
 }
 
 // Direct memory-mapped access: what the board and QEMU images use.
