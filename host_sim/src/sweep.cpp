@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <mutex>
 #include <numbers>
 #include <random>
@@ -137,9 +138,13 @@ const std::vector<std::string>& sweep_variable_names() {
 }
 
 std::uint64_t SweepSpec::runs() const {
+  // Saturates: a product of grids beyond 64 bits must not wrap to a small count.
+  constexpr std::uint64_t kMax = std::numeric_limits<std::uint64_t>::max();
   std::uint64_t n = samples;
   for (const SweepVariable& v : variables) {
-    if (v.kind == SweepVariable::Kind::grid) n *= v.values.size();
+    if (v.kind != SweepVariable::Kind::grid) continue;
+    const std::uint64_t m = v.values.size();
+    n = m != 0 && n > kMax / m ? kMax : n * m;
   }
   return n;
 }

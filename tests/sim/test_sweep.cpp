@@ -83,6 +83,22 @@ TEST_P(BadSweepFile, NamesFileAndKeyAndWritesNothing) {
 INSTANTIATE_TEST_SUITE_P(Errors, BadSweepFile, ::testing::ValuesIn(kBad),
                          [](const auto& p) { return std::string(p.param.label); });
 
+// 22 grids of 8 values: 8^22 = 2^66 runs, which a 64-bit product wraps to 0 (so "at most 1e8 runs"
+// held, and the sweep ran nothing); the loader must see the true count and refuse it.
+TEST(Sweep, RunCountBeyond64BitsIsRefused) {
+  json j = json::parse(test::read_text(kSmall));
+  j["scenario"] = std::string(WMM_SCENARIO_DIR) + "/paper-straight-realistic.json";
+  j["variables"] = json::object();
+  ASSERT_GE(sweep_variable_names().size(), 22u);
+  for (std::size_t v = 0; v < 22; ++v) j["variables"][sweep_variable_names()[v]] = {{"grid", {1, 2, 3, 4, 5, 6, 7, 8}}};
+  try {
+    const SweepSpec sp = parse_sweep(j.dump(), "overflow.json");
+    FAIL() << "loaded a sweep of 8^22 runs as " << sp.runs() << " runs";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("overflow.json: /variables: more than 1e8 runs"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Sweep, RunsAreDeterministicAndGridsAreCrossed) {
   const SweepSpec sp = load_sweep(kSmall);
   EXPECT_EQ(sp.runs(), 20u);

@@ -32,7 +32,7 @@ struct SweepSpec {
   double steady_window = 10;      // s
   std::vector<SweepVariable> variables;
 
-  [[nodiscard]] std::uint64_t runs() const;  // grid points × samples
+  [[nodiscard]] std::uint64_t runs() const;  // grid points × samples (saturating at 2^64 - 1, never wrapping)
 };
 
 // Names the sweep file may use in "variables" (what they set is in docs/sweeps.md).
