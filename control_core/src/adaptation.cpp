@@ -32,34 +32,37 @@ LinkUpdate link_adaptation(const std::array<LinkAccumulator, 3>& acc, const Inpu
       fx::narrow<SeamError>(in.e1 * trig.t3.cos - in.e2 * trig.t3.sin, sat),
       in.e1,
   };
-  LinkUpdate out;
-  for (std::size_t i = 0; i < 3; ++i) {
+  // Q59 (±16 m): LinkStepGain·SeamRate is Q59. Aggregates built whole (no zero-fill first).
+  const auto step = [&](std::size_t i) {
     const SeamRate drive = fx::narrow<SeamRate>(omega[i] * seam[i], sat);  // Q59
-    // Q59 (±16 m): LinkStepGain·SeamRate is Q59.
-    out.acc[i] = acc[i] + gains.link_step[i] * drive;
-    Length l = fx::narrow<Length>(out.acc[i], sat);
-    if (rob.project_links && (l < rob.link_min || l > rob.link_max)) {
-      l = (l < rob.link_min) ? rob.link_min : rob.link_max;
-      out.acc[i] = up<59>(l);
-      out.projected = true;
+    return acc[i] + gains.link_step[i] * drive;
+  };
+  std::array<LinkAccumulator, 3> next = {step(0), step(1), step(2)};
+  std::array<Length, 3> links = {fx::narrow<Length>(next[0], sat), fx::narrow<Length>(next[1], sat),
+                                 fx::narrow<Length>(next[2], sat)};
+  bool projected = false;
+  if (rob.project_links) {
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (links[i] < rob.link_min || links[i] > rob.link_max) {
+        links[i] = (links[i] < rob.link_min) ? rob.link_min : rob.link_max;
+        next[i] = up<59>(links[i]);
+        projected = true;
+      }
     }
-    out.links[i] = l;
   }
-  return out;
+  return LinkUpdate{next, links, projected};
 }
 
 PaperWheelUpdate wheel_adaptation_paper(const WheelAccumulator& acc, const Configuration& conf,
                                         const PlatformCommand& platform, const DerivedGains& gains, Saturation& sat) {
-  PaperWheelUpdate n;
   // â1 ← â1 + T·γP1·e4·v_Pd (WheelStepGain·SpeedProduct is Q50).
   const SpeedProduct e4v = fx::narrow<SpeedProduct>(conf.e4 * platform.v_Pd, sat);
-  n.acc.a1 = acc.a1 + gains.a1_step * e4v;
+  const fx::Wide<50> a1 = acc.a1 + gains.a1_step * e4v;
   // â2 ← â2 + T·γP2·ω_Pd·(e6 − e4·D̂); the e6 − e4·D̂ mix is the paper's (section 4b note).
   const MixedError mix = fx::narrow<MixedError>(up<58>(conf.e6) - conf.e4 * conf.D_hat, sat);
   const MixedRate rate = fx::narrow<MixedRate>(platform.omega_Pd * mix, sat);
-  n.acc.a2 = acc.a2 + gains.a2_step * rate;  // TurnStepGain·MixedRate is Q52
-  n.params = {fx::narrow<InvLength>(n.acc.a1, sat), fx::narrow<Ratio>(n.acc.a2, sat)};
-  return n;
+  const fx::Wide<52> a2 = acc.a2 + gains.a2_step * rate;  // TurnStepGain·MixedRate is Q52
+  return PaperWheelUpdate{{a1, a2}, {fx::narrow<InvLength>(a1, sat), fx::narrow<Ratio>(a2, sat)}};
 }
 
 }  // namespace wmm::core

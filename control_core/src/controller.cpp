@@ -40,14 +40,17 @@ const Estimates& Controller::estimates() const { return estimates_; }
 const Config& Controller::config() const { return config_; }
 
 Outputs Controller::step(const Inputs& in) {
-  Outputs out;
-  out.used = estimates_;
   if (config_error_ != ConfigError::kOk) {
+    Outputs out;
+    out.used = estimates_;
     out.flags = kFlagConfigInvalid;
     return out;
   }
   const Robustness& rob = config_.robustness;
   Saturation sat;
+  // Built member by member at the end (no zero-fill of the whole struct first).
+  const Estimates used = estimates_;
+  std::uint32_t flags = 0;
 
   // Outputs of this tick (steps 1–4) with the estimates of this tick.
   const JointTrig trig = joint_trig(in.theta);
@@ -57,30 +60,22 @@ Outputs Controller::step(const Inputs& in) {
   const ArmTarget target = arm_target(torch, platform, conf, trig, sat);
   const JacobianInverse jinv = jacobian_inverse(trig, estimates_.links, rob, sat);
   std::array<Rate, 3> rates = joint_rates(jinv, target, sat);
-  if (jinv.guarded) out.flags |= kFlagSingularityGuard;
+  if (jinv.guarded) flags |= kFlagSingularityGuard;
   if (rob.limit_joint_rates) {
     bool limited = false;
     for (Rate& r : rates) limited = clamp_symmetric(r, rob.joint_rate_max) || limited;
-    if (limited) out.flags |= kFlagJointRateLimited;
+    if (limited) flags |= kFlagJointRateLimited;
   }
   WheelCommand wheels = wheel_map(platform, estimates_, sat);
   if (rob.limit_wheel_rates) {
     const bool right = clamp_symmetric(wheels.right, rob.wheel_rate_max);
     const bool left = clamp_symmetric(wheels.left, rob.wheel_rate_max);
-    if (right || left) out.flags |= kFlagWheelRateLimited;
+    if (right || left) flags |= kFlagWheelRateLimited;
   }
-  out.theta_dot = rates;
-  out.v_P = platform.v_Pd;
-  out.omega_P = platform.omega_Pd;
-  out.omega_rw = wheels.right;
-  out.omega_lw = wheels.left;
-  out.e4 = conf.e4;
-  out.e5 = conf.e5;
-  out.e6 = conf.e6;
 
   // Step 5: adaptation with this tick's values; the next tick sees the updated estimates.
   const LinkUpdate links = link_adaptation(link_acc_, in, trig, platform, rates, gains_, rob, sat);
-  if (links.projected) out.flags |= kFlagLinkProjected;
+  if (links.projected) flags |= kFlagLinkProjected;
   switch (config_.wheel_law) {
     case WheelLaw::paper: {
       const PaperWheelUpdate a = wheel_adaptation_paper(wheel_acc_, conf, platform, gains_, sat);
@@ -91,8 +86,8 @@ Outputs Controller::step(const Inputs& in) {
     }
     case WheelLaw::pe: {
       const PeIdentifier::Result r = pe_.update(in, conf, trig, platform, sat);
-      if (r.skipped) out.flags |= kFlagPeSkipped;
-      if (r.projected) out.flags |= kFlagWheelProjected;
+      if (r.skipped) flags |= kFlagPeSkipped;
+      if (r.projected) flags |= kFlagWheelProjected;
       estimates_.a1 = pe_.wheel_params().a1;
       estimates_.a2 = pe_.wheel_params().a2;
       break;
@@ -103,9 +98,10 @@ Outputs Controller::step(const Inputs& in) {
   link_acc_ = links.acc;
   estimates_.links = links.links;
 
-  out.saturations = sat.count() + construction_saturations_;
-  if (out.saturations != 0) out.flags |= kFlagSaturated;
-  return out;
+  const std::uint32_t saturations = sat.count() + construction_saturations_;
+  if (saturations != 0) flags |= kFlagSaturated;
+  return Outputs{rates, platform.v_Pd, platform.omega_Pd, wheels.right, wheels.left, conf.e4, conf.e5, conf.e6,
+                 used, flags, saturations};
 }
 
 }  // namespace wmm::core
