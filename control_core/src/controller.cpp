@@ -58,9 +58,9 @@ Outputs Controller::step(const Inputs& in) {
   const TorchCommand torch = torch_velocity(in, fx::sincos(in.e3), config_, sat);
   const PlatformCommand platform = platform_law(torch, conf, trig, config_, sat);
   const ArmTarget target = arm_target(torch, platform, conf, trig, sat);
-  const JacobianInverse jinv = jacobian_inverse(trig, estimates_.links, rob, sat);
-  std::array<Rate, 3> rates = joint_rates(jinv, target, sat);
-  if (jinv.guarded) flags |= kFlagSingularityGuard;
+  const JointRates solved = joint_rates(trig, estimates_.links, target, rob, sat);
+  std::array<Rate, 3> rates = solved.rates;
+  if (solved.guarded) flags |= kFlagSingularityGuard;
   if (rob.limit_joint_rates) {
     bool limited = false;
     for (Rate& r : rates) limited = clamp_symmetric(r, rob.joint_rate_max) || limited;

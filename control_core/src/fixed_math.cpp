@@ -131,6 +131,37 @@ std::int32_t atan2_q28(std::int32_t y, std::int32_t x) {
   return static_cast<std::int32_t>((a + 4) >> 3);  // Q28; ±π·2^31 rounds into (−π, π]
 }
 
+std::int64_t quotient_raw(std::int64_t n, std::int64_t d, int k, bool& overflow) {
+  const bool negative = (n < 0) != (d < 0);
+  if (d == 0) {
+    overflow = true;
+    return n < 0 ? -INT64_MAX : INT64_MAX;
+  }
+  if (n == 0) return 0;
+  const std::uint64_t un = n < 0 ? 0u - static_cast<std::uint64_t>(n) : static_cast<std::uint64_t>(n);
+  const std::uint64_t ud = d < 0 ? 0u - static_cast<std::uint64_t>(d) : static_cast<std::uint64_t>(d);
+  // Mantissas in [2^31, 2^32), truncated: un = a·2^(32-zn)·(1 + ε), ε in [0, 2^-31), same for ud.
+  const int zn = __builtin_clzll(un), zd = __builtin_clzll(ud);
+  const auto a = static_cast<std::uint32_t>((un << zn) >> 32);
+  const auto m = static_cast<std::uint32_t>((ud << zd) >> 32);
+  // r ≈ a·2^32/m in [2^30, 2^33): reciprocal_q64(m) ≈ 2^64/m is in (2^32, 2^33], at most 2 below.
+  const std::uint64_t v = reciprocal_q64(m) - (std::uint64_t{1} << 32);  // <= 2^32, a·v < 2^64
+  const std::uint64_t r = a + ((std::uint64_t{a} * v) >> 32);
+  // n·2^k/d = r·2^(k + zd - zn - 32): shift r right by e (rounding half up) or left by -e.
+  const int e = 32 + zn - zd - k;
+  std::uint64_t q = 0;
+  if (e <= 0) {
+    if (e < -29) {  // r·2^-e >= 2^30·2^30: too large for any format G
+      overflow = true;
+      return negative ? -INT64_MAX : INT64_MAX;
+    }
+    q = r << -e;  // < 2^62
+  } else if (e < 40) {
+    q = (r + (std::uint64_t{1} << (e - 1))) >> e;
+  }  // else: r·2^-e < 2^-7 rounds to 0
+  return negative ? -static_cast<std::int64_t>(q) : static_cast<std::int64_t>(q);
+}
+
 std::uint64_t isqrt_round(std::uint64_t n) {
   if (n == 0u) return 0u;
   // Normalise to nn in [2^62, 2^64) by an even shift; its root is the root of n times 2^(z/2).

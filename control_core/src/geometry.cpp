@@ -58,42 +58,29 @@ Configuration configuration_error(const JointTrig& trig, const std::array<Length
   return c;
 }
 
-JacobianInverse jacobian_inverse(const JointTrig& trig, const std::array<Length, 3>& L, const Robustness& rob,
-                                 Saturation& sat) {
-  JacobianInverse j;
+JointRates joint_rates(const JointTrig& trig, const std::array<Length, 3>& L, const ArmTarget& t,
+                       const Robustness& rob, Saturation& sat) {
+  bool guarded = false;
   Trig s2 = trig.t2.sin;
   if (rob.singularity_guard && s2 < rob.sin_theta2_min && negated(s2) < rob.sin_theta2_min) {
     s2 = (s2 >= Trig::zero()) ? rob.sin_theta2_min : negated(rob.sin_theta2_min);
-    j.guarded = true;
+    guarded = true;
   }
-  const InvSin rs = fx::reciprocal<InvSin>(s2, sat);
-  const InvLength26 r1 = fx::reciprocal<InvLength26>(L[0], sat);
-  const InvLength26 r2 = fx::reciprocal<InvLength26>(L[1], sat);
-
-  // Row 1: (1/(L̂1 sin θ2))·[c12, s12, L̂3 s3].
-  const JinvEntry g1 = fx::narrow<JinvEntry>(rs * r1, sat);
-  j.xy[0][0] = fx::narrow<JinvEntry>(g1 * trig.t12.cos, sat);
-  j.xy[0][1] = fx::narrow<JinvEntry>(g1 * trig.t12.sin, sat);
+  // Ĵ's third row gives θ̇3 = φ̇ − (θ̇1 + θ̇2); with it, rows 1, 2 are a 2×2 system in θ̇1 and
+  // θ̇1 + θ̇2 whose determinant is L̂1·L̂2·sin θ2:
+  //   θ̇1 = (ẋ c12 + ẏ s12 + L̂3 s3·φ̇) / (L̂1 sin θ2),
+  //   θ̇1 + θ̇2 = −(ẋ c1 + ẏ s1 + L̂3 s23·φ̇) / (L̂2 sin θ2).
+  // Numerators at Q58 (±32 m/s; Speed·Trig is Q58, Length·Rate Q55), denominators Length·Trig at
+  // Q59, both exact; each quotient is formed at Rate's Q26 from their normalised mantissas.
   const Length l3s3 = fx::narrow<Length>(L[2] * trig.t3.sin, sat);
-  j.phi[0] = fx::narrow<JinvAngle>(g1 * l3s3, sat);
-
-  // Row 2: −(1/sin θ2)·[c1/L̂2 + c12/L̂1, s1/L̂2 + s12/L̂1, L̂3·(s23/L̂2 + s3/L̂1)].
-  const JinvPartial hx = fx::narrow<JinvPartial>(r2 * trig.t1.cos + r1 * trig.t12.cos, sat);
-  const JinvPartial hy = fx::narrow<JinvPartial>(r2 * trig.t1.sin + r1 * trig.t12.sin, sat);
-  const JinvPartial hp = fx::narrow<JinvPartial>(r2 * trig.t23.sin + r1 * trig.t3.sin, sat);
-  const JinvPartialAngle hphi = fx::narrow<JinvPartialAngle>(L[2] * hp, sat);
-  j.xy[1][0] = fx::narrow<JinvEntry>(-(rs * hx), sat);
-  j.xy[1][1] = fx::narrow<JinvEntry>(-(rs * hy), sat);
-  j.phi[1] = fx::narrow<JinvAngle>(-(rs * hphi), sat);
-  return j;
-}
-
-std::array<Rate, 3> joint_rates(const JacobianInverse& j, const ArmTarget& t, Saturation& sat) {
-  // Q50 (±8192 rad/s): JinvEntry·Speed is Q50, JinvAngle·Rate Q49.
-  const fx::Wide<50> w1 = j.xy[0][0] * t.x_dot + j.xy[0][1] * t.y_dot + up<50>(j.phi[0] * t.phi_dot);
-  const fx::Wide<50> w2 = j.xy[1][0] * t.x_dot + j.xy[1][1] * t.y_dot + up<50>(j.phi[1] * t.phi_dot);
-  const fx::Wide<50> w3 = up<50>(t.phi_dot) - w1 - w2;  // Ĵ row 3: θ̇1 + θ̇2 + θ̇3 = φ̇
-  return {fx::narrow<Rate>(w1, sat), fx::narrow<Rate>(w2, sat), fx::narrow<Rate>(w3, sat)};
+  const Length l3s23 = fx::narrow<Length>(L[2] * trig.t23.sin, sat);
+  const fx::Wide<58> n1 = t.x_dot * trig.t12.cos + t.y_dot * trig.t12.sin + up<58>(l3s3 * t.phi_dot);
+  const fx::Wide<58> n2 = t.x_dot * trig.t1.cos + t.y_dot * trig.t1.sin + up<58>(l3s23 * t.phi_dot);
+  const fx::Wide<26> q1 = fx::quotient<26>(n1, L[0] * s2);        // θ̇1
+  const fx::Wide<26> q12 = -fx::quotient<26>(n2, L[1] * s2);      // θ̇1 + θ̇2
+  const Rate r1 = fx::narrow<Rate>(q1, sat);
+  // θ̇2 and θ̇3 from the rounded θ̇1: the three rates sum to φ̇ exactly (Ĵ row 3).
+  return {{r1, fx::narrow<Rate>(q12 - r1, sat), fx::narrow<Rate>(t.phi_dot.wide() - q12, sat)}, guarded};
 }
 
 }  // namespace wmm::core

@@ -1,5 +1,5 @@
-// The closed-form Ĵ⁻¹ and the joint-rate solve: Ĵ·θ̇_d reproduces (ẋ, ẏ, φ̇), the entries match a
-// generic double inverse, and the singularity guard replaces sin θ2 by ±threshold.
+// The closed-form joint-rate solve θ̇_d = Ĵ⁻¹·(ẋ, ẏ, φ̇): Ĵ·θ̇_d reproduces (ẋ, ẏ, φ̇), the rates
+// match a generic double inverse, and the singularity guard replaces sin θ2 by ±threshold.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -28,7 +28,7 @@ std::array<std::array<double, 3>, 3> generic_inverse(const std::array<std::array
   return inv;
 }
 
-TEST_F(JacobianTest, EntriesMatchGenericInverseForJointsAnywhere) {
+TEST_F(JacobianTest, RatesMatchGenericInverseForJointsAnywhere) {
   Saturation sat;
   const Robustness rob;
   int checked = 0;
@@ -39,19 +39,30 @@ TEST_F(JacobianTest, EntriesMatchGenericInverseForJointsAnywhere) {
     const Inputs in = inputs(th, 0, 0, 0, 0, 0);
     const std::array<Length, 3> L = {to_fixed<Length>(uni(0.12, 0.3), "L1"), to_fixed<Length>(uni(0.12, 0.3), "L2"),
                                      to_fixed<Length>(uni(0.12, 0.3), "L3")};
-    const JacobianInverse j = jacobian_inverse(joint_trig(in.theta), L, rob, sat);
+    // Small enough that the rates stay inside Rate (±32 rad/s) down to |sin θ2| = 0.05.
+    const ArmTarget target{to_fixed<Speed>(uni(-0.05, 0.05), "xd"), to_fixed<Speed>(uni(-0.05, 0.05), "yd"),
+                           to_fixed<Rate>(uni(-0.2, 0.2), "pd")};
+    const JointRates j = joint_rates(joint_trig(in.theta), L, target, rob, sat);
     EXPECT_FALSE(j.guarded);
     const auto inv = generic_inverse(ref::jacobian(in_of(in).th, est_of({L, {}, {}}).L));
+    const std::array<double, 3> v = {to_double(target.x_dot), to_double(target.y_dot), to_double(target.phi_dot)};
+    // The bound the former entry-by-entry test allowed each Ĵ⁻¹ entry (relative 4e-8 over
+    // |sin θ2|, plus two lsb of the Q22/Q23 entries), carried through the product with v, plus
+    // one lsb of the rate; θ̇3 = φ̇ − θ̇1 − θ̇2 carries those of rows 1 and 2.
+    const double s = 1.0 / std::fabs(std::sin(in_of(in).th[1]));
+    std::array<double, 3> tol{};
     for (std::size_t r = 0; r < 2; ++r) {
-      // Relative: sin/cos 1e-8 over |sin θ2| ≥ 0.05, reciprocals ~1e-8, two roundings to Q22/Q23.
-      const double s = 1.0 / std::fabs(std::sin(in_of(in).th[1]));
-      for (std::size_t c = 0; c < 2; ++c) {
-        EXPECT_NEAR(to_double(j.xy[r][c]), inv[r][c], 4e-8 * s * std::fabs(inv[r][c]) + 4e-8 * s * 8.4 +
-                                                          2 * to_double(JinvEntry::lsb()))
-            << "row " << r << " col " << c;
+      for (std::size_t c = 0; c < 3; ++c) {
+        const double lsb = c < 2 ? std::ldexp(1.0, -22) : std::ldexp(1.0, -23);
+        tol[r] += (4e-8 * s * std::fabs(inv[r][c]) + 4e-8 * s * 8.4 + 2 * lsb) * std::fabs(v[c]);
       }
-      EXPECT_NEAR(to_double(j.phi[r]), inv[r][2], 4e-8 * s * std::fabs(inv[r][2]) + 4e-8 * s * 8.4 +
-                                                     2 * to_double(JinvAngle::lsb()));
+      tol[r] += to_double(Rate::lsb());
+    }
+    tol[2] = tol[0] + tol[1] + to_double(Rate::lsb());
+    for (std::size_t r = 0; r < 3; ++r) {
+      double exact = 0;
+      for (std::size_t c = 0; c < 3; ++c) exact += inv[r][c] * v[c];
+      EXPECT_NEAR(to_double(j.rates[r]), exact, tol[r]) << "row " << r;
     }
   }
   EXPECT_EQ(sat.count(), 0u);
@@ -67,7 +78,7 @@ TEST_F(JacobianTest, SolveReproducesTorchVelocity) {
                                      to_fixed<Length>(uni(0.12, 0.3), "L3")};
     const ArmTarget target{to_fixed<Speed>(uni(-1, 1), "xd"), to_fixed<Speed>(uni(-1, 1), "yd"),
                            to_fixed<Rate>(uni(-3, 3), "pd")};
-    const std::array<Rate, 3> thd = joint_rates(jacobian_inverse(joint_trig(in.theta), L, rob, sat), target, sat);
+    const std::array<Rate, 3> thd = joint_rates(joint_trig(in.theta), L, target, rob, sat).rates;
     const auto J = ref::jacobian(in_of(in).th, est_of({L, {}, {}}).L);
     const std::array<double, 3> v = {to_double(target.x_dot), to_double(target.y_dot), to_double(target.phi_dot)};
     for (std::size_t r = 0; r < 3; ++r) {
@@ -88,21 +99,22 @@ TEST_F(JacobianTest, SingularityGuardSubstitutesThreshold) {
   rob.singularity_guard = true;
   rob.sin_theta2_min = Unit::from(0.05);
   const std::array<Length, 3> L = {Length::from(0.2), Length::from(0.2), Length::from(0.2)};
+  const ArmTarget along_x{Speed::from(0.01), Speed::zero(), Rate::zero()};
   for (const double th2 : {0.0, 0.01, -0.01, -0.049, ref::kPi - 0.02}) {
     const Inputs in = inputs({2.0, th2, 0.5}, 0, 0, 0, 0, 0);
-    const JacobianInverse j = jacobian_inverse(joint_trig(in.theta), L, rob, sat);
+    const JointRates j = joint_rates(joint_trig(in.theta), L, along_x, rob, sat);
     EXPECT_TRUE(j.guarded) << th2;
-    // Row 1 is c12/(L̂1·s) with s = ±0.05 in place of sin θ2.
+    // θ̇1 = ẋ·c12/(L̂1·s) with s = ±0.05 in place of sin θ2 (the former entry bound 1e-5 1/m times ẋ).
     const double s = std::sin(th2) >= 0 ? 0.05 : -0.05;
-    EXPECT_NEAR(to_double(j.xy[0][0]), std::cos(2.0 + th2) / (0.2 * s), 1e-5) << th2;
+    EXPECT_NEAR(to_double(j.rates[0]), 0.01 * std::cos(2.0 + th2) / (0.2 * s), 1e-7) << th2;
   }
   const Inputs far = inputs({2.0, 0.3, 0.5}, 0, 0, 0, 0, 0);
-  EXPECT_FALSE(jacobian_inverse(joint_trig(far.theta), L, rob, sat).guarded);
+  EXPECT_FALSE(joint_rates(joint_trig(far.theta), L, along_x, rob, sat).guarded);
   EXPECT_EQ(sat.count(), 0u);
   // Without the guard, the exact singularity saturates (and says so) instead of dividing by 0.
   const Inputs singular = inputs({2.0, 0.0, 0.5}, 0, 0, 0, 0, 0);
   Saturation s2;
-  (void)jacobian_inverse(joint_trig(singular.theta), L, Robustness{}, s2);
+  (void)joint_rates(joint_trig(singular.theta), L, along_x, Robustness{}, s2);
   EXPECT_GT(s2.count(), 0u);
 }
 

@@ -24,20 +24,20 @@ TEST(Robustness, OffByDefaultAndNoFlags) {
 TEST(Robustness, SingularityGuardRaisesFlagAndBoundsRates) {
   Config c = paper_config();
   const Inputs singular = inputs({2.0, 0.001, 0.5}, 0.01, 0.0, 0.0, 0.0075, 0.0);
-  auto largest = [](const Outputs& o) {
-    double m = 0;
-    for (const Rate r : o.theta_dot) m = std::max(m, std::fabs(to_double(r)));
-    return m;
-  };
   Controller plain(c);
   const Outputs p = plain.step(singular);
   EXPECT_EQ(p.flags & kFlagSingularityGuard, 0u);
+  // Without the guard the solve is exact even here (θ̇1 ≈ −2.14, θ̇2 ≈ 2.06 rad/s): nothing saturates.
+  EXPECT_EQ(p.saturations, 0u);
   c.robustness.singularity_guard = true;
   Controller guarded(c);
   const Outputs o = guarded.step(singular);
   EXPECT_NE(o.flags & kFlagSingularityGuard, 0u);
-  // sin θ2 = 0.001 replaced by 0.05: the rates shrink about 50-fold.
-  EXPECT_LT(largest(o) * 20, largest(p));
+  // sin θ2 = 0.001 replaced by 0.05: θ̇1 and θ̇2, which carry 1/sin θ2, shrink about 50-fold
+  // (θ̇3 = φ̇ − θ̇1 − θ̇2 stays near φ̇).
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_LT(std::fabs(to_double(o.theta_dot[i])) * 20, std::fabs(to_double(p.theta_dot[i]))) << i;
+  }
   EXPECT_EQ(guarded.step(near_home()).flags & kFlagSingularityGuard, 0u);
 }
 

@@ -8,12 +8,6 @@ namespace wmm::core {
 
 // Joint-space geometry.
 using Trig = fx::Fixed<30, u::One>;                   // ±2, 9.3e-10: sin, cos (the SinCos format)
-using InvLength26 = fx::Fixed<26, u::PerMetre>;       // ±32 1/m, 1.5e-8: 1/L̂i (L̂ ≥ 0.032 m)
-using InvSin = fx::Fixed<25, u::One>;                 // ±64, 3e-8: 1/sin θ2 (|sin θ2| ≥ 1/64)
-using JinvEntry = fx::Fixed<22, u::PerMetre>;         // ±512 1/m, 2.4e-7: Ĵ⁻¹ columns 1, 2
-using JinvAngle = fx::Fixed<23, u::One>;              // ±256, 1.2e-7: Ĵ⁻¹ column 3 (rad/rad)
-using JinvPartial = fx::Fixed<26, u::PerMetre>;       // ±32 1/m, 1.5e-8: c1/L̂2 + c12/L̂1 and similar
-using JinvPartialAngle = fx::Fixed<26, u::One>;       // ±32, 1.5e-8: L̂3·(s23/L̂2 + s3/L̂1)
 
 // Control-law products.
 using CurvatureError = fx::Fixed<24, u::PerMetre>;    // ±128 rad/m, 6e-8: k5·e5

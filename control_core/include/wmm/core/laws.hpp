@@ -57,19 +57,19 @@ struct ArmTarget {
 [[nodiscard]] ArmTarget arm_target(const TorchCommand& torch, const PlatformCommand& platform,
                                    const Configuration& conf, const JointTrig& trig, Saturation& sat);
 
-// ... and Ĵ⁻¹ in closed form (det Ĵ = L̂1·L̂2·sin θ2). Rows 1, 2 are explicit; row 3 follows
-// from Ĵ's third row (θ̇3 = φ̇ − θ̇1 − θ̇2). With the singularity guard on and
-// |sin θ2| < threshold, sin θ2 is replaced by ±threshold (sign of sin θ2, + at 0): the rates
-// stay bounded near the singular pose at the price of an error along the lost direction.
-struct JacobianInverse {
-  std::array<std::array<JinvEntry, 2>, 2> xy{};  // rows 1, 2; columns ẋ, ẏ
-  std::array<JinvAngle, 2> phi{};                // rows 1, 2; column φ̇
-  bool guarded = false;                          // the singularity guard acted
+// ... and θ̇_d = Ĵ⁻¹·(ẋ, ẏ, φ̇), solved in closed form (det Ĵ = L̂1·L̂2·sin θ2): Ĵ's third row
+// (θ̇1 + θ̇2 + θ̇3 = φ̇) reduces rows 1, 2 to a 2×2 system, whose two quotients are formed from
+// normalised mantissas (fx::quotient), so the precision does not depend on how close to the
+// singular pose the arm is; only rates beyond the Rate format saturate (counted). With the
+// singularity guard on and |sin θ2| < threshold, sin θ2 is replaced by ±threshold (sign of
+// sin θ2, + at 0): the rates stay bounded near the singular pose at the price of an error along
+// the lost direction.
+struct JointRates {
+  std::array<Rate, 3> rates{};
+  bool guarded = false;  // the singularity guard acted
 };
-[[nodiscard]] JacobianInverse jacobian_inverse(const JointTrig& trig, const std::array<Length, 3>& links,
-                                               const Robustness& rob, Saturation& sat);
-[[nodiscard]] std::array<Rate, 3> joint_rates(const JacobianInverse& jinv, const ArmTarget& target,
-                                              Saturation& sat);
+[[nodiscard]] JointRates joint_rates(const JointTrig& trig, const std::array<Length, 3>& links,
+                                     const ArmTarget& target, const Robustness& rob, Saturation& sat);
 
 // Step 4: wheel map (eq. 41).
 struct WheelCommand {

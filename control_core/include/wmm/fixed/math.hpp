@@ -60,6 +60,11 @@ std::int32_t atan2_q28(std::int32_t y, std::int32_t x);
 std::uint64_t reciprocal_q64(std::uint32_t m);
 // round(2^k / a) (ties away from zero), saturating into int32; k in [0, 62].
 std::int32_t reciprocal_raw(std::int32_t a, int k, Saturation& sat);
+// ≈ n·2^k / d (any int64 n, d; k in [0, 62]) from 32-bit mantissas of n and d and one
+// reciprocal_q64: relative error below 2^-29, then rounded to nearest (half away from zero).
+// d = 0, or a quotient of about 2^60 or more in magnitude, sets `overflow` and gives
+// ±INT64_MAX (sign of n·d; + for 0/0).
+std::int64_t quotient_raw(std::int64_t n, std::int64_t d, int k, bool& overflow);
 // round(sqrt(n)) for any uint64.
 std::uint64_t isqrt_round(std::uint64_t n);
 // a wrapped into (−round(π·2^F), round(π·2^F)], a with F fraction bits.
@@ -157,6 +162,21 @@ template <class R, int F, class U>
   constexpr int k = F + R::kFrac;
   static_assert(k <= 62, "reciprocal needs F + R::kFrac <= 62 (otherwise every result saturates)");
   return R::from_raw(detail::reciprocal_raw(x.raw(), k, sat));
+}
+
+// n/d with G fraction bits, as an exact-width intermediate (narrow() rounds it into a format and
+// counts any saturation): both operands are normalised to 32-bit mantissas and the divisor's
+// reciprocal applied, so no precision is lost to the operands' formats and no division is done.
+// Relative error below 2^-29 (1.9e-9) plus the rounding to G bits (measured: tests/fixed).
+// d = 0, a quotient of about 2^60 lsb of G or more, or an operand that overflowed, gives a Wide whose
+// overflow flag is set (its value ±INT64_MAX), so that narrow() saturates and counts it.
+template <int G, int Fn, int Fd>
+[[nodiscard]] Wide<G> quotient(Wide<Fn> n, Wide<Fd> d) {
+  constexpr int k = G - Fn + Fd;
+  static_assert(k >= 0 && k <= 62, "quotient needs G - Fn + Fd in [0, 62]");
+  bool overflow = false;
+  const std::int64_t q = detail::quotient_raw(n.raw(), d.raw(), k, overflow);
+  return Wide<G>::from_raw(q, overflow || n.overflow() || d.overflow());
 }
 
 // Angle wrapped to (−π, π] (raw in (−round(π·2^F), round(π·2^F)]), 0 <= F <= 29. Values

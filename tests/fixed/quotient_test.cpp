@@ -1,0 +1,68 @@
+// fx::quotient: n·2^k/d from normalised mantissas. Against the exact quotient (long double, 64-bit
+// mantissa) over operands of every magnitude: relative error below 2^-29 plus half an lsb;
+// zero divisors and quotients beyond any format flag overflow.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+
+#include "wmm/fixed/math.hpp"
+
+namespace wmm::fx::test {
+namespace {
+
+std::int64_t random_operand(std::mt19937_64& rng) {
+  const int bits = static_cast<int>(rng() % 63) + 1;  // 1..63 significant bits
+  const auto mag = static_cast<std::int64_t>(rng() >> (64 - bits));
+  return (rng() & 1u) != 0 ? -mag : mag;
+}
+
+TEST(Quotient, RelativeErrorBelowTwoToMinus29PlusHalfLsb) {
+  std::mt19937_64 rng(20261216);
+  double worst = 0;  // error / (2^-29·|exact| + 0.5)
+  int checked = 0;
+  while (checked < 400000) {
+    const std::int64_t n = random_operand(rng), d = random_operand(rng);
+    const int k = static_cast<int>(rng() % 63);
+    if (d == 0) continue;
+    const long double exact = std::ldexp(static_cast<long double>(n) / static_cast<long double>(d), k);
+    if (std::fabs(exact) >= 0x1p59L) continue;  // far beyond any 32-bit format; may flag overflow
+    ++checked;
+    bool overflow = false;
+    const std::int64_t q = detail::quotient_raw(n, d, k, overflow);
+    ASSERT_FALSE(overflow) << n << " " << d << " " << k;
+    const long double err = std::fabs(static_cast<long double>(q) - exact);
+    const double ratio = static_cast<double>(err / (0x1p-29L * std::fabs(exact) + 0.5L));
+    worst = std::fmax(worst, ratio);
+    ASSERT_LE(ratio, 1.0) << n << " " << d << " " << k << " got " << q;
+  }
+  std::printf("quotient: worst error / (2^-29·|exact| + 0.5 lsb) = %.3f over %d operand pairs\n", worst, checked);
+}
+
+TEST(Quotient, ZeroDivisorAndHugeQuotientsFlagOverflow) {
+  bool overflow = false;
+  EXPECT_EQ(detail::quotient_raw(5, 0, 10, overflow), INT64_MAX);
+  EXPECT_TRUE(overflow);
+  overflow = false;
+  EXPECT_EQ(detail::quotient_raw(-5, 0, 10, overflow), -INT64_MAX);
+  EXPECT_TRUE(overflow);
+  overflow = false;
+  EXPECT_EQ(detail::quotient_raw(0, 7, 10, overflow), 0);
+  EXPECT_FALSE(overflow);
+  EXPECT_EQ(detail::quotient_raw(INT64_MAX, 1, 62, overflow), INT64_MAX);
+  EXPECT_TRUE(overflow);
+  // Through the template: a zero divisor, or an operand that overflowed, makes narrow() saturate.
+  Saturation sat;
+  const auto q = quotient<26>(Wide<58>::from_raw(1), Wide<59>::from_raw(0));
+  EXPECT_TRUE(q.overflow());
+  EXPECT_EQ(narrow<Fixed<26>>(q, sat), Fixed<26>::max());
+  EXPECT_EQ(sat.count(), 1u);
+  EXPECT_TRUE(quotient<26>(Wide<58>::from_raw(1, true), Wide<59>::from_raw(3)).overflow());
+  // An exact case: 3/2 at Q26.
+  const auto x = quotient<26>(Wide<58>::from_raw(std::int64_t{3} << 58), Wide<59>::from_raw(std::int64_t{1} << 60));
+  EXPECT_EQ(narrow<Fixed<26>>(x, sat).raw(), 3 << 25);
+}
+
+}  // namespace
+}  // namespace wmm::fx::test
