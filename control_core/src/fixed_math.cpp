@@ -131,6 +131,24 @@ std::int32_t atan2_q28(std::int32_t y, std::int32_t x) {
   return static_cast<std::int32_t>((a + 4) >> 3);  // Q28; ±π·2^31 rounds into (−π, π]
 }
 
+namespace {
+// The top 32 bits of a nonzero uint64 shifted left by z until its bit 63 is set (so u lies in
+// [m·2^(32-z), (m+1)·2^(32-z))), in 32-bit operations.
+struct Top32 {
+  std::uint32_t m;
+  int z;
+};
+Top32 top32(std::uint64_t u) {
+  const auto hi = static_cast<std::uint32_t>(u >> 32), lo = static_cast<std::uint32_t>(u);
+  if (hi != 0u) {
+    const int z = __builtin_clz(hi);
+    return {(hi << z) | ((lo >> 1) >> (31 - z)), z};  // lo >> (32 - z), also for z = 0
+  }
+  const int z = __builtin_clz(lo);
+  return {lo << z, 32 + z};
+}
+}  // namespace
+
 std::int64_t quotient_raw(std::int64_t n, std::int64_t d, int k, bool& overflow) {
   const bool negative = (n < 0) != (d < 0);
   if (d == 0) {
@@ -138,27 +156,32 @@ std::int64_t quotient_raw(std::int64_t n, std::int64_t d, int k, bool& overflow)
     return n < 0 ? -INT64_MAX : INT64_MAX;
   }
   if (n == 0) return 0;
-  const std::uint64_t un = n < 0 ? 0u - static_cast<std::uint64_t>(n) : static_cast<std::uint64_t>(n);
-  const std::uint64_t ud = d < 0 ? 0u - static_cast<std::uint64_t>(d) : static_cast<std::uint64_t>(d);
-  // Mantissas in [2^31, 2^32), truncated: un = a·2^(32-zn)·(1 + ε), ε in [0, 2^-31), same for ud.
-  const int zn = __builtin_clzll(un), zd = __builtin_clzll(ud);
-  const auto a = static_cast<std::uint32_t>((un << zn) >> 32);
-  const auto m = static_cast<std::uint32_t>((ud << zd) >> 32);
-  // r ≈ a·2^32/m in [2^30, 2^33): reciprocal_q64(m) ≈ 2^64/m is in (2^32, 2^33], at most 2 below.
-  const std::uint64_t v = reciprocal_q64(m) - (std::uint64_t{1} << 32);  // <= 2^32, a·v < 2^64
-  const std::uint64_t r = a + ((std::uint64_t{a} * v) >> 32);
-  // n·2^k/d = r·2^(k + zd - zn - 32): shift r right by e (rounding half up) or left by -e.
-  const int e = 32 + zn - zd - k;
+  // Mantissas in [2^31, 2^32), truncated: |n| = a·2^(32-zn)·(1 + ε), ε in [0, 2^-31), same for |d|.
+  const Top32 a = top32(n < 0 ? 0u - static_cast<std::uint64_t>(n) : static_cast<std::uint64_t>(n));
+  const Top32 m = top32(d < 0 ? 0u - static_cast<std::uint64_t>(d) : static_cast<std::uint64_t>(d));
+  // y ≈ 2^64/m in (2^32, 2^33], at most 2 below; v = y − 2^32 (2^32 itself lowered by one).
+  const std::uint64_t y = reciprocal_q64(m.m);
+  const auto v = static_cast<std::uint32_t>(y - (y >> 33) - (std::uint64_t{1} << 32));
+  const std::uint64_t r = a.m + ((std::uint64_t{a.m} * v) >> 32);  // ≈ a·2^32/m, in [2^31, 2^33)
+  // n·2^k/d = r·2^(k + zd − zn − 32): r rounded (half up) after a right shift by e ≥ 1, or
+  // shifted left by −e.
+  const int e = 32 + a.z - m.z - k;
   std::uint64_t q = 0;
-  if (e <= 0) {
-    if (e < -29) {  // r·2^-e >= 2^30·2^30: too large for any format G
+  if (e >= 2) {
+    // round(r/2^e) = (floor(r/2^(e−1)) + 1) >> 1, and r/2^(e−1) < 2^32.
+    const int s = e - 1;
+    const auto r_lo = static_cast<std::uint32_t>(r), r_hi = static_cast<std::uint32_t>(r >> 32);  // r_hi <= 1
+    const std::uint32_t x = s < 32 ? (r_lo >> s) | (r_hi << (32 - s)) : (s < 33 ? r_hi : 0u);
+    q = (x >> 1) + (x & 1u);
+  } else if (e == 1) {
+    q = (r + 1u) >> 1;
+  } else {
+    if (e < -29) {  // r·2^-e >= 2^31·2^30: far beyond any format G
       overflow = true;
       return negative ? -INT64_MAX : INT64_MAX;
     }
     q = r << -e;  // < 2^62
-  } else if (e < 40) {
-    q = (r + (std::uint64_t{1} << (e - 1))) >> e;
-  }  // else: r·2^-e < 2^-7 rounds to 0
+  }
   return negative ? -static_cast<std::int64_t>(q) : static_cast<std::int64_t>(q);
 }
 

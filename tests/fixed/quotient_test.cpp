@@ -20,7 +20,8 @@ std::int64_t random_operand(std::mt19937_64& rng) {
 
 TEST(Quotient, RelativeErrorBelowTwoToMinus29PlusHalfLsb) {
   std::mt19937_64 rng(20261216);
-  double worst = 0;  // error / (2^-29·|exact| + 0.5)
+  double worst = 0;      // error / (2^-29·|exact| + 0.5)
+  double worst_rel = 0;  // error / |exact| where |exact| >= 2^40 (the rounding negligible)
   int checked = 0;
   while (checked < 400000) {
     const std::int64_t n = random_operand(rng), d = random_operand(rng);
@@ -35,9 +36,11 @@ TEST(Quotient, RelativeErrorBelowTwoToMinus29PlusHalfLsb) {
     const long double err = std::fabs(static_cast<long double>(q) - exact);
     const double ratio = static_cast<double>(err / (0x1p-29L * std::fabs(exact) + 0.5L));
     worst = std::fmax(worst, ratio);
+    if (std::fabs(exact) >= 0x1p40L) worst_rel = std::fmax(worst_rel, static_cast<double>(err / std::fabs(exact)));
     ASSERT_LE(ratio, 1.0) << n << " " << d << " " << k << " got " << q;
   }
-  std::printf("quotient: worst error / (2^-29·|exact| + 0.5 lsb) = %.3f over %d operand pairs\n", worst, checked);
+  std::printf("quotient: worst error / (2^-29·|exact| + 0.5 lsb) = %.6f, worst relative error %.3g (2^%.2f), %d operand pairs\n",
+              worst, worst_rel, std::log2(worst_rel), checked);
 }
 
 TEST(Quotient, ZeroDivisorAndHugeQuotientsFlagOverflow) {
