@@ -66,18 +66,6 @@ SinCos sincos_turn(std::uint64_t turn) {
           Fixed<30, unit::One>::from_raw(round_q62_to_q30(c))};
 }
 
-std::uint64_t reciprocal_q64(std::uint32_t m) {
-  // With μ = m/2^32 in [1/2, 1): y0 ≈ 1/μ from the table (relative error < 2^-8.9), then
-  // two Newton steps y ← y + y(1 - μy), each squaring the relative error and staying below 1/μ.
-  const std::int64_t y0 = kRecipSeedQ15[(m >> 23) & 255u];                               // Q15
-  const std::int64_t e0 = (std::int64_t{1} << 47) - static_cast<std::int64_t>(mul_u32(m, static_cast<std::uint32_t>(y0)));  // Q47, |e0| < 2^39
-  const std::int64_t y1 = (y0 << 15) + ((y0 * e0) >> 32);                                 // Q30, < 2^31
-  const std::int64_t e1 = (std::int64_t{1} << 62) - static_cast<std::int64_t>(mul_u32(m, static_cast<std::uint32_t>(y1)));  // Q62, 0 <= e1 < 2^45
-  const auto e1_q40 = static_cast<std::int32_t>(e1 >> 22);
-  const std::int64_t y2 = (y1 << 2) + ((y1 * e1_q40) >> 38);                              // Q32
-  return static_cast<std::uint64_t>(y2);
-}
-
 std::int32_t reciprocal_raw(std::int32_t a, int k, Saturation& sat) {
   if (a == 0) {
     sat.note();
@@ -129,60 +117,6 @@ std::int32_t atan2_q28(std::int32_t y, std::int32_t x) {
   if (x < 0) a = kPiQ31 - a;
   if (y < 0) a = -a;
   return static_cast<std::int32_t>((a + 4) >> 3);  // Q28; ±π·2^31 rounds into (−π, π]
-}
-
-namespace {
-// The top 32 bits of a nonzero uint64 shifted left by z until its bit 63 is set (so u lies in
-// [m·2^(32-z), (m+1)·2^(32-z))), in 32-bit operations.
-struct Top32 {
-  std::uint32_t m;
-  int z;
-};
-Top32 top32(std::uint64_t u) {
-  const auto hi = static_cast<std::uint32_t>(u >> 32), lo = static_cast<std::uint32_t>(u);
-  if (hi != 0u) {
-    const int z = __builtin_clz(hi);
-    return {(hi << z) | ((lo >> 1) >> (31 - z)), z};  // lo >> (32 - z), also for z = 0
-  }
-  const int z = __builtin_clz(lo);
-  return {lo << z, 32 + z};
-}
-}  // namespace
-
-std::int64_t quotient_raw(std::int64_t n, std::int64_t d, int k, bool& overflow) {
-  const bool negative = (n < 0) != (d < 0);
-  if (d == 0) {
-    overflow = true;
-    return n < 0 ? -INT64_MAX : INT64_MAX;
-  }
-  if (n == 0) return 0;
-  // Mantissas in [2^31, 2^32), truncated: |n| = a·2^(32-zn)·(1 + ε), ε in [0, 2^-31), same for |d|.
-  const Top32 a = top32(n < 0 ? 0u - static_cast<std::uint64_t>(n) : static_cast<std::uint64_t>(n));
-  const Top32 m = top32(d < 0 ? 0u - static_cast<std::uint64_t>(d) : static_cast<std::uint64_t>(d));
-  // y ≈ 2^64/m in (2^32, 2^33], at most 2 below; v = y − 2^32 (2^32 itself lowered by one).
-  const std::uint64_t y = reciprocal_q64(m.m);
-  const auto v = static_cast<std::uint32_t>(y - (y >> 33) - (std::uint64_t{1} << 32));
-  const std::uint64_t r = a.m + ((std::uint64_t{a.m} * v) >> 32);  // ≈ a·2^32/m, in [2^31, 2^33)
-  // n·2^k/d = r·2^(k + zd − zn − 32): r rounded (half up) after a right shift by e ≥ 1, or
-  // shifted left by −e.
-  const int e = 32 + a.z - m.z - k;
-  std::uint64_t q = 0;
-  if (e >= 2) {
-    // round(r/2^e) = (floor(r/2^(e−1)) + 1) >> 1, and r/2^(e−1) < 2^32.
-    const int s = e - 1;
-    const auto r_lo = static_cast<std::uint32_t>(r), r_hi = static_cast<std::uint32_t>(r >> 32);  // r_hi <= 1
-    const std::uint32_t x = s < 32 ? (r_lo >> s) | (r_hi << (32 - s)) : (s < 33 ? r_hi : 0u);
-    q = (x >> 1) + (x & 1u);
-  } else if (e == 1) {
-    q = (r + 1u) >> 1;
-  } else {
-    if (e < -29) {  // r·2^-e >= 2^31·2^30: far beyond any format G
-      overflow = true;
-      return negative ? -INT64_MAX : INT64_MAX;
-    }
-    q = r << -e;  // < 2^62
-  }
-  return negative ? -static_cast<std::int64_t>(q) : static_cast<std::int64_t>(q);
 }
 
 std::uint64_t isqrt_round(std::uint64_t n) {

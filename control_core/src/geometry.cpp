@@ -76,8 +76,8 @@ JointRates joint_rates(const JointTrig& trig, const std::array<Length, 3>& L, co
   const Length l3s23 = fx::narrow<Length>(L[2] * trig.t23.sin, sat);
   const fx::Wide<58> n1 = t.x_dot * trig.t12.cos + t.y_dot * trig.t12.sin + up<58>(l3s3 * t.phi_dot);
   const fx::Wide<58> n2 = t.x_dot * trig.t1.cos + t.y_dot * trig.t1.sin + up<58>(l3s23 * t.phi_dot);
-  const fx::Wide<26> q1 = fx::quotient<26>(n1, L[0] * s2);        // θ̇1
-  const fx::Wide<26> q12 = -fx::quotient<26>(n2, L[1] * s2);      // θ̇1 + θ̇2
+  const fx::Wide<26> q1 = fx::quotient<26>(n1, L[0] * s2);             // θ̇1
+  const fx::Wide<26> q12 = fx::quotient<26>(n2, L[1] * negated(s2));  // θ̇1 + θ̇2
   const Rate r1 = fx::narrow<Rate>(q1, sat);
   // θ̇2 and θ̇3 from the rounded θ̇1: the three rates sum to φ̇ exactly (Ĵ row 3).
   return {{r1, fx::narrow<Rate>(q12 - r1, sat), fx::narrow<Rate>(t.phi_dot.wide() - q12, sat)}, guarded};

@@ -57,14 +57,79 @@ SinCos sincos_turn(std::uint64_t turn);
 // atan2 of two raw values of one format, Q28 radians in (−π, π].
 std::int32_t atan2_q28(std::int32_t y, std::int32_t x);
 // ≈ 2^64/m for m in [2^31, 2^32); never above the exact quotient, at most 2 below.
-std::uint64_t reciprocal_q64(std::uint32_t m);
-// round(2^k / a) (ties away from zero), saturating into int32; k in [0, 62].
-std::int32_t reciprocal_raw(std::int32_t a, int k, Saturation& sat);
+// (Inline, with quotient_raw below, so that the control tick's quotients need no calls.)
+inline std::uint64_t reciprocal_q64(std::uint32_t m) {
+  // With μ = m/2^32 in [1/2, 1): y0 ≈ 1/μ from the table (relative error < 2^-8.9), then
+  // two Newton steps y ← y + y(1 - μy), each squaring the relative error and staying below 1/μ.
+  const std::int64_t y0 = kRecipSeedQ15[(m >> 23) & 255u];                               // Q15
+  const auto y0u = static_cast<std::uint32_t>(y0);
+  const std::int64_t e0 = (std::int64_t{1} << 47) - static_cast<std::int64_t>(std::uint64_t{m} * y0u);  // Q47, |e0| < 2^39
+  const std::int64_t y1 = (y0 << 15) + ((y0 * e0) >> 32);                                 // Q30, < 2^31
+  const auto y1u = static_cast<std::uint32_t>(y1);
+  const std::int64_t e1 = (std::int64_t{1} << 62) - static_cast<std::int64_t>(std::uint64_t{m} * y1u);  // Q62, 0 <= e1 < 2^45
+  const auto e1_q40 = static_cast<std::int32_t>(e1 >> 22);
+  const std::int64_t y2 = (y1 << 2) + ((y1 * e1_q40) >> 38);                              // Q32
+  return static_cast<std::uint64_t>(y2);
+}
+
+// The top 32 bits of a nonzero uint64 shifted left by z until its bit 63 is set (so u lies in
+// [m·2^(32-z), (m+1)·2^(32-z))), in 32-bit operations.
+struct Top32 {
+  std::uint32_t m;
+  int z;
+};
+inline Top32 top32(std::uint64_t u) {
+  const auto hi = static_cast<std::uint32_t>(u >> 32), lo = static_cast<std::uint32_t>(u);
+  if (hi != 0u) {
+    const int z = __builtin_clz(hi);
+    return {(hi << z) | ((lo >> 1) >> (31 - z)), z};  // lo >> (32 - z), also for z = 0
+  }
+  const int z = __builtin_clz(lo);
+  return {lo << z, 32 + z};
+}
 // ≈ n·2^k / d (any int64 n, d; k in [0, 62]) from 32-bit mantissas of n and d and one
 // reciprocal_q64: relative error below 2^-29, then rounded to nearest (half away from zero).
 // d = 0, or a quotient of about 2^60 or more in magnitude, sets `overflow` and gives
 // ±INT64_MAX (sign of n·d; + for 0/0).
-std::int64_t quotient_raw(std::int64_t n, std::int64_t d, int k, bool& overflow);
+inline std::int64_t quotient_raw(std::int64_t n, std::int64_t d, int k, bool& overflow) {
+  const bool negative = (n < 0) != (d < 0);
+  if (d == 0) {
+    overflow = true;
+    return n < 0 ? -INT64_MAX : INT64_MAX;
+  }
+  if (n == 0) return 0;
+  // Mantissas in [2^31, 2^32), truncated: |n| = a·2^(32-zn)·(1 + ε), ε in [0, 2^-31), same for |d|.
+  const Top32 a = top32(n < 0 ? 0u - static_cast<std::uint64_t>(n) : static_cast<std::uint64_t>(n));
+  const Top32 m = top32(d < 0 ? 0u - static_cast<std::uint64_t>(d) : static_cast<std::uint64_t>(d));
+  // y ≈ 2^64/m in (2^32, 2^33], at most 2 below; v = y − 2^32 (2^32 itself lowered by one).
+  const std::uint64_t y = reciprocal_q64(m.m);
+  const auto v = static_cast<std::uint32_t>(y - (y >> 33) - (std::uint64_t{1} << 32));
+  const std::uint64_t av = static_cast<std::uint64_t>(a.m) * static_cast<std::uint64_t>(v);
+  const std::uint64_t r = a.m + (av >> 32);  // ≈ a·2^32/m, in [2^31, 2^33)
+  // n·2^k/d = r·2^(k + zd − zn − 32): r rounded (half up) after a right shift by e ≥ 1, or
+  // shifted left by −e.
+  const int e = 32 + a.z - m.z - k;
+  std::uint64_t q = 0;
+  if (e >= 2) {
+    // round(r/2^e) = (floor(r/2^(e−1)) + 1) >> 1, and r/2^(e−1) < 2^32.
+    const int s = e - 1;
+    const auto r_lo = static_cast<std::uint32_t>(r), r_hi = static_cast<std::uint32_t>(r >> 32);  // r_hi <= 1
+    const std::uint32_t x = s < 32 ? (r_lo >> s) | (r_hi << (32 - s)) : (s < 33 ? r_hi : 0u);
+    q = (x >> 1) + (x & 1u);
+  } else if (e == 1) {
+    q = (r + 1u) >> 1;
+  } else {
+    if (e < -29) {  // r·2^-e >= 2^31·2^30: far beyond any format G
+      overflow = true;
+      return negative ? -INT64_MAX : INT64_MAX;
+    }
+    q = r << -e;  // < 2^62
+  }
+  return negative ? -static_cast<std::int64_t>(q) : static_cast<std::int64_t>(q);
+}
+
+// round(2^k / a) (ties away from zero), saturating into int32; k in [0, 62].
+std::int32_t reciprocal_raw(std::int32_t a, int k, Saturation& sat);
 // round(sqrt(n)) for any uint64.
 std::uint64_t isqrt_round(std::uint64_t n);
 // a wrapped into (−round(π·2^F), round(π·2^F)], a with F fraction bits.
