@@ -166,13 +166,27 @@ constexpr Wide<Fa + Fb> operator*(Fixed<Fa, Ua> a, Fixed<Fb, Ub> b) {
 // Rounds a Wide into the format of R; saturates (and counts it) when out of range.
 template <class R, int F>
 [[nodiscard]] constexpr R narrow(Wide<F> w, Saturation& sat) {
-  const Wide<R::kFrac> a = w.template align<R::kFrac>();
-  // In range iff the int64 is the sign extension of its low word (one compare on 32-bit cores).
-  if (a.overflow() || static_cast<std::int64_t>(static_cast<std::int32_t>(a.raw())) != a.raw()) {
-    sat.note();
-    return (a.raw() < 0) ? R::min() : R::max();
+  if constexpr (F - R::kFrac >= 1 && F - R::kFrac <= 31) {
+    // Same result as the align<R::kFrac>() path below, in fewer steps: raw + half, then one shift. The
+    // sum wraps only for raw > INT64_MAX − half, and then the shifted value is below −2^31
+    // (s ≤ 31), so it saturates like any other out-of-range value, towards the sign of raw.
+    constexpr int s = F - R::kFrac;
+    const auto t = static_cast<std::int64_t>(static_cast<std::uint64_t>(w.raw()) + (std::uint64_t{1} << (s - 1)));
+    const std::int64_t r = t >> s;
+    if (w.overflow() || static_cast<std::int64_t>(static_cast<std::int32_t>(r)) != r) {
+      sat.note();
+      return (w.raw() < 0) ? R::min() : R::max();
+    }
+    return R::from_raw(static_cast<std::int32_t>(r));
+  } else {
+    const Wide<R::kFrac> a = w.template align<R::kFrac>();
+    // In range iff the int64 is the sign extension of its low word (one compare on 32-bit cores).
+    if (a.overflow() || static_cast<std::int64_t>(static_cast<std::int32_t>(a.raw())) != a.raw()) {
+      sat.note();
+      return (a.raw() < 0) ? R::min() : R::max();
+    }
+    return R::from_raw(static_cast<std::int32_t>(a.raw()));
   }
-  return R::from_raw(static_cast<std::int32_t>(a.raw()));
 }
 
 // Same unit, another format (and any unit, if the caller says so with retag below).
