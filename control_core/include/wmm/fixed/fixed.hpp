@@ -156,9 +156,14 @@ constexpr Wide<F> operator-(Wide<F> a, Fixed<F, U> b) {
   return a - b.wide();
 }
 // The product of two int32 always fits an int64, so this is exact.
+// The empty asm (no instruction) only hides where x and y came from: for an operand just made by
+// narrow() from an int64, GCC would otherwise multiply the whole int64 (three multiplies on a
+// 32-bit core) instead of one 32×32→64 SMULL. Same value either way.
 template <int Fa, class Ua, int Fb, class Ub>
 constexpr Wide<Fa + Fb> operator*(Fixed<Fa, Ua> a, Fixed<Fb, Ub> b) {
-  return Wide<Fa + Fb>::from_raw(std::int64_t{a.raw()} * std::int64_t{b.raw()});
+  std::int32_t x = a.raw(), y = b.raw();
+  if (!std::is_constant_evaluated()) __asm__("" : "+r"(x), "+r"(y));
+  return Wide<Fa + Fb>::from_raw(std::int64_t{x} * std::int64_t{y});
 }
 
 // --- rounding and saturation -------------------------------------------------------------
