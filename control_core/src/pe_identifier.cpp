@@ -56,6 +56,37 @@ fx::Wide<30> shifted(fx::Wide<56> w, int shift, Saturation& sat) {
   return fx::Wide<30>::from_raw(static_cast<std::int64_t>(static_cast<std::uint64_t>(raw) << -shift));
 }
 
+// 1/x at Q30 for a mantissa x in [1, 2) (Q30), and 1/x at Q27 for x in (1/16, 16) (Q27), from
+// the reciprocal kernel alone (2^64/m, never above, at most 2 below): within 0.5 lsb plus at
+// most 2^-1 lsb, i.e. one lsb, where fx::reciprocal is correctly rounded but costs twice the
+// instructions. x outside its range saturates (counted), as fx::reciprocal would.
+Mantissa inverse_mantissa(Mantissa x) {
+  const std::uint64_t y = fx::detail::reciprocal_q64(static_cast<std::uint32_t>(x.raw()) << 1);  // 2^63/x
+  return Mantissa::from_raw(static_cast<std::int32_t>((y + 4u) >> 3));  // 2^60/x in (2^29, 2^30]
+}
+template <class P>
+P inverse_q27(P x, Saturation& sat) {
+  static_assert(P::kFrac == 27);
+  if (x.raw() <= 0) {
+    sat.note();
+    return P::max();
+  }
+  const auto mag = static_cast<std::uint32_t>(x.raw());
+  const int z = __builtin_clz(mag);
+  const int e = 10 - z;  // 2^54/x = (2^(64-z)/x)·2^(z-10)
+  if (e < 2) {           // x below 2^23 lsb (1/16): 1/x at or beyond the format
+    sat.note();
+    return P::max();
+  }
+  const std::uint64_t y = fx::detail::reciprocal_q64(mag << z);
+  const std::uint64_t q = (y + (std::uint64_t{1} << (e - 1))) >> e;
+  if (q > static_cast<std::uint64_t>(INT32_MAX)) {
+    sat.note();
+    return P::max();
+  }
+  return P::from_raw(static_cast<std::int32_t>(q));
+}
+
 // One filter step a ← (1−α)·a + α·b, rounded once (half up, as narrow). With α ≥ 0 and
 // (1−α) + α = 2^31 exactly (configure) the result lies between a and b: it cannot leave the
 // format, so the sum is formed and rounded in plain int64 (|sum| ≤ 2^62), no saturation path.
@@ -154,7 +185,7 @@ void PeIdentifier::set_estimates(Saturation& sat) {
   // 1/4 < lo < 1 < hi < 4 (validation), ρ̂κ̂ < 16 and 1/(ρ̂κ̂) < 16: both fit Q27 (±16).
   using Product = fx::Fixed<27, u::One>;  // ±16, 7.5e-9
   const Product p = fx::narrow<Product>(theta_.rho * theta_.kappa, sat);
-  const Product inv_p = fx::reciprocal<Product>(p, sat);
+  const Product inv_p = inverse_q27(p, sat);
   inv_rho_ = fx::narrow<PeInvParam>(theta_.kappa * inv_p, sat);
   inv_kappa_ = fx::narrow<PeInvParam>(theta_.rho * inv_p, sat);
   wheel_.a1 = fx::narrow<InvLength>(initial_.a1 * inv_rho_, sat);
@@ -204,7 +235,7 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
     if (m2.overflow() || g[0].overflow() || g[1].overflow()) sat.note();  // far outside the envelope
     // θ̂ ← θ̂_k + (T/τ)·g/m², with m² = mantissa·2^shift (raw) so that g/m² loses no precision.
     const Normalised n = normalise(m2);
-    const Mantissa inv_mantissa = fx::reciprocal<Mantissa>(n.mantissa, sat);
+    const Mantissa inv_mantissa = inverse_mantissa(n.mantissa);
     const StepGain gain = fx::narrow<StepGain>(step_gain_ * inv_mantissa, sat);
     std::array<PeParam, 2> next{};
     for (std::size_t j = 0; j < 2; ++j) {
