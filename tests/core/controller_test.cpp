@@ -56,7 +56,7 @@ void run_against_reference(WheelLaw law) {
               static_cast<int>(law), worst_th, worst_w, worst_L, worst_a1);
   // The estimates really move in this run (else the comparison says little).
   EXPECT_GT(std::fabs(to_double(ctl.estimates().links[0]) - 0.195), 1e-5);
-  // Per-tick output errors ~1e-7 relative (Ĵ⁻¹ entries, k5·e5) on |θ̇| ≤ 1 rad/s; the
+  // Per-tick output errors ~1e-7 relative (θ̇_d quotients, k5·e5) on |θ̇| ≤ 1 rad/s; the
   // estimates are integrated at Q59/Q50, so they carry only the per-tick rounding of their drive.
   EXPECT_LT(worst_th, 3e-7);
   EXPECT_LT(worst_w, 3e-6);

@@ -58,7 +58,7 @@ Outputs one_tick(WheelLaw law, const Estimates& est, const Inputs& in) {
 
 void expect_matches_reference(const Outputs& o, const Estimates& est, const Inputs& in) {
   const ref::Tick r = ref::outputs(in_of(in), est_of(est), gains_of(paper_config()));
-  // Propagated roundings, relative ~1e-7 of the largest term (k5·e5 rounding, Ĵ⁻¹ entries).
+  // Propagated roundings, relative ~1e-7 of the largest term (k5·e5 rounding, θ̇_d quotients).
   EXPECT_NEAR(to_double(o.omega_P), r.wP, 1e-6 + 1e-7 * std::fabs(r.wP));
   EXPECT_NEAR(to_double(o.v_P), r.vP, 1e-6 + 1e-7 * std::fabs(r.vP));
   for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(to_double(o.theta_dot[i]), r.thd[i], 1e-5);

@@ -16,7 +16,7 @@ inline constexpr Rate kReferenceTurnRate = Rate::from(0.5);     // |ω_R|
 // Arm near home: |θi − θ*i| ≤ 0.3 rad (so |sin θ2| ≥ 0.95); the configuration error e4, e5
 // drives ω_Pd through k5, so the full tick needs the arm near home.
 inline constexpr Angle kJointOffset = Angle::from(0.3);
-// Geometry alone (x̂_E, ŷ_E, e4..e6, Ĵ⁻¹ entries) holds for joints anywhere with
+// Geometry alone (x̂_E, ŷ_E, e4..e6, the θ̇_d solve) holds for joints anywhere with
 // |sin θ2| ≥ 0.05 (the default singularity-guard threshold).
 inline constexpr Unit kSinTheta2Geometry = Unit::from(0.05);
 // Estimates: L̂i in [0.15, 0.26] m, r̂ in [20, 40] mm (â1 in [25, 50] 1/m), â2 = b̂/r̂ in [2, 6].
