@@ -95,6 +95,30 @@ PeRate filtered(PeRate a, PeRate b, FilterGain alpha, FilterGain one_minus_alpha
   return PeRate::from_raw(static_cast<std::int32_t>((sum + (std::int64_t{1} << 30)) >> 31));
 }
 
+// a + b without the int64 overflow check, for sums whose bound (stated where they are formed) is
+// below 2^63. A θ̂ component lies in [1/hi, 1/lo] ⊂ (1/4, 4) (projection), so 0 < raw(θ̂) < 2^31
+// and any PeRate × θ̂ has |raw| < 2^31·2^31 = 2^62.
+template <int F>
+fx::Wide<F> plus_bounded(fx::Wide<F> a, fx::Wide<F> b) {
+  return fx::Wide<F>::from_raw(a.raw() + b.raw(), a.overflow() || b.overflow());
+}
+
+// True when every entry of W_f·S (its zero (3, 1) aside) and of S·ε lies in [−2, 2), i.e. |raw| ≤ 2^29:
+// x ^ (x >> 31) is x for x ≥ 0 and −x − 1 below, so their OR is below 2^29 exactly then.
+bool all_below_2(const Regressor& ws, const std::array<PeRate, 3>& eps) {
+  std::uint32_t bits = 0;
+  const auto add = [&bits](PeRate x) { bits |= static_cast<std::uint32_t>(x.raw() ^ (x.raw() >> 31)); };
+  add(ws[0][0]);
+  add(ws[0][1]);
+  add(ws[1][0]);
+  add(ws[1][1]);
+  add(ws[2][1]);
+  add(eps[0]);
+  add(eps[1]);
+  add(eps[2]);
+  return bits < (std::uint32_t{1} << 29);
+}
+
 }  // namespace
 
 FilterGain filter_gain(Gain lambda, Period period, Saturation& sat) {
@@ -157,7 +181,8 @@ std::array<PeRate, 3> PeIdentifier::measured_regression(const Inputs& in, Satura
   const SeamError d2 = fx::narrow<SeamError>(in.e2 - prev_e2_, sat);
   const Angle d3 = fx::wrap_angle(in.e3 - prev_e3_);
   const auto model = [&](std::size_t row) {
-    return prev_W_[row][0] * prev_theta_.rho + prev_W_[row][1] * prev_theta_.kappa;  // Q57
+    // Q57; two products below 2^62 each (θ̂ > 0, plus_bounded): |sum| < 2^63.
+    return plus_bounded(prev_W_[row][0] * prev_theta_.rho, prev_W_[row][1] * prev_theta_.kappa);
   };
   // W's entry (3, 1) is zero by construction (pe_regressor): row 3 has the κ column only.
   // Rows 1, 2 at Q57 (±64 m/s): SeamError·InvPeriod is Q53, Gain·SeamError Q57.
@@ -225,14 +250,24 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
     // m² = v_n² + Σ S_ii·|row i of W_f|² and g = W_fᵀ·S·ε, both exact at Q56 (±128).
     fx::Wide<56> m2 = v_n_squared_;
     std::array<fx::Wide<56>, 2> g{};
-    for (std::size_t i = 0; i < 3; ++i) {
-      for (std::size_t j = 0; j < 2; ++j) {
-        if (i == 2 && j == 0) continue;  // zero
-        m2 = m2 + ws[i][j] * ws[i][j];
-        g[j] = g[j] + ws[i][j] * eps[i];
+    if (all_below_2(ws, eps)) {
+      // Every factor |raw| ≤ 2^29, so each product ≤ 2^58: m² ≤ 2^62 (v_n²) + 5·2^58 and |g_j| ≤ 3·2^58,
+      // both below 2^63, so the sums are formed without overflow checks (same values).
+      const auto p = [](PeRate a, PeRate b) { return (a * b).raw(); };
+      m2 = fx::Wide<56>::from_raw(v_n_squared_.raw() + p(ws[0][0], ws[0][0]) + p(ws[0][1], ws[0][1]) +
+                                  p(ws[1][0], ws[1][0]) + p(ws[1][1], ws[1][1]) + p(ws[2][1], ws[2][1]));
+      g[0] = fx::Wide<56>::from_raw(p(ws[0][0], eps[0]) + p(ws[1][0], eps[1]));
+      g[1] = fx::Wide<56>::from_raw(p(ws[0][1], eps[0]) + p(ws[1][1], eps[1]) + p(ws[2][1], eps[2]));
+    } else {
+      for (std::size_t i = 0; i < 3; ++i) {
+        for (std::size_t j = 0; j < 2; ++j) {
+          if (i == 2 && j == 0) continue;  // zero
+          m2 = m2 + ws[i][j] * ws[i][j];
+          g[j] = g[j] + ws[i][j] * eps[i];
+        }
       }
+      if (m2.overflow() || g[0].overflow() || g[1].overflow()) sat.note();  // far outside the envelope
     }
-    if (m2.overflow() || g[0].overflow() || g[1].overflow()) sat.note();  // far outside the envelope
     // θ̂ ← θ̂_k + (T/τ)·g/m², with m² = mantissa·2^shift (raw) so that g/m² loses no precision.
     const Normalised n = normalise(m2);
     const Mantissa inv_mantissa = inverse_mantissa(n.mantissa);

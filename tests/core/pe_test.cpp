@@ -109,6 +109,57 @@ TEST(PeIdentifier, MatchesDoubleReferenceTickByTick) {
   EXPECT_LT(worst_a2, 3e-6);
 }
 
+// A platform speed of about 4.5 m/s (beyond what the wheel-rate formats allow the whole controller,
+// hence the identifier alone with hand-made tick values): W_f(1, 1) = −v·cos e6/ρ̂ is beyond ±2,
+// so m² and g take their overflow-checked sums (the unchecked ones need every factor within ±2),
+// and the identifier still follows the double reference without saturating.
+TEST(PeIdentifier, LargeRegressorTakesCheckedSumsAndMatchesReference) {
+  const Config cfg = paper_config(WheelLaw::pe);
+  Saturation sat;
+  PeIdentifier pe;
+  pe.configure(cfg, sat);
+  ref::Pe r;
+  r.a10 = to_double(cfg.initial.a1);
+  r.a20 = to_double(cfg.initial.a2);
+  r.tau = to_double(cfg.pe.tau);
+  r.vn = to_double(cfg.pe.v_n);
+  r.lambda = to_double(cfg.pe.lambda);
+  r.lo = to_double(cfg.pe.lo);
+  r.hi = to_double(cfg.pe.hi);
+  double worst_a1 = 0, worst_a2 = 0;
+  for (int k = 0; k < 1000; ++k) {
+    const double t = 0.01 * k;
+    const Inputs in = sequence_inputs(k, 4.0, 0.5);
+    JointTrig trig{};
+    trig.e6_angle = to_fixed<Angle>(0.4 + 0.1 * std::sin(0.8 * t), "e6");
+    trig.e6 = fx::sincos(trig.e6_angle);
+    Configuration conf{};
+    conf.x_hat = to_fixed<Length>(0.3, "x");
+    conf.y_hat = to_fixed<Length>(0.6 + 0.01 * std::cos(t), "y");
+    conf.D_hat = to_fixed<Length>(0.8, "D");
+    const PlatformCommand pc{to_fixed<Speed>(4.5 + 0.3 * std::sin(0.5 * t), "v"),
+                             to_fixed<Rate>(0.5 + 0.2 * std::cos(0.7 * t), "w")};
+    ASSERT_GT(std::fabs(to_double(pc.v_Pd) * to_double(trig.e6.cos)), 2.0 * 1.4);  // |W(1, 1)| > 2 for ρ̂ ≤ 1.4
+    const PeIdentifier::Result res = pe.update(in, conf, trig, pc, sat);
+    ref::Tick tk{};
+    tk.xE = to_double(conf.x_hat);
+    tk.yE = to_double(conf.y_hat);
+    tk.D = to_double(conf.D_hat);
+    tk.e6 = to_double(trig.e6_angle);
+    tk.vP = to_double(pc.v_Pd);
+    tk.wP = to_double(pc.omega_Pd);
+    const auto rr = r.update(in_of(in), tk, gains_of(cfg));
+    ASSERT_EQ(res.skipped, rr[0]) << "tick " << k;
+    ASSERT_EQ(sat.count(), 0u) << "tick " << k;
+    worst_a1 = std::max(worst_a1, std::fabs(to_double(pe.wheel_params().a1) - r.a1()) / r.a1());
+    worst_a2 = std::max(worst_a2, std::fabs(to_double(pe.wheel_params().a2) - r.a2()) / r.a2());
+  }
+  EXPECT_GT(std::fabs(r.rho - 1.0) + std::fabs(r.kappa - 1.0), 1e-3);  // the estimates moved
+  std::printf("pe fixed vs double, v_P ≈ 4.5 m/s: max relative |Δâ1| %.3g, |Δâ2| %.3g\n", worst_a1, worst_a2);
+  EXPECT_LT(worst_a1, 3e-6);
+  EXPECT_LT(worst_a2, 3e-6);
+}
+
 TEST(PeIdentifier, ProjectionClipsAndCounts) {
   Config c = paper_config(WheelLaw::pe);
   c.pe.lo = Bound::from(0.999);
