@@ -180,16 +180,38 @@ std::array<PeRate, 3> PeIdentifier::measured_regression(const Inputs& in, Satura
   const SeamError d1 = fx::narrow<SeamError>(in.e1 - prev_e1_, sat);
   const SeamError d2 = fx::narrow<SeamError>(in.e2 - prev_e2_, sat);
   const Angle d3 = fx::wrap_angle(in.e3 - prev_e3_);
-  const auto model = [&](std::size_t row) {
-    // Q57; two products below 2^62 each (θ̂ > 0, plus_bounded): |sum| < 2^63.
-    return plus_bounded(prev_W_[row][0] * prev_theta_.rho, prev_W_[row][1] * prev_theta_.kappa);
-  };
   // W's entry (3, 1) is zero by construction (pe_regressor): row 3 has the κ column only.
   // Rows 1, 2 at Q57 (±64 m/s): SeamError·InvPeriod is Q53, Gain·SeamError Q57.
+  // Row 3 at Q57 (±64 rad/s): Angle·InvPeriod is Q48, Gain·Angle Q52.
+  const auto& w = prev_W_;
+  const PeParam rho = prev_theta_.rho, kappa = prev_theta_.kappa;
+  // |x| ≤ 2^b exactly when (x ^ (x >> 31)) < 2^b (it is x for x ≥ 0 and −x − 1 below).
+  const auto mag = [](auto x) { return static_cast<std::uint32_t>(x.raw() ^ (x.raw() >> 31)); };
+  const bool small = (((mag(d1) | mag(d2)) >> 27) |
+                      ((mag(prev_e1_) | mag(prev_e2_) | mag(w[0][0]) | mag(w[0][1]) | mag(w[1][0]) | mag(w[1][1]) |
+                        mag(w[2][1])) >> 29) |
+                      (mag(d3) >> 20) | (mag(prev_e3_) >> 26)) == 0;
+  if (small) {
+    // Bounds on the raw sums (0 < k < 2^31, 0 < 1/T ≤ 2^30 lsb by validation, 0 < θ̂ < 2^31 lsb by the
+    // projection), with |Δe1,2| ≤ 2^27 (1/64 m), |e1,2| ≤ 2^29 (1/16 m), |W| ≤ 2^29 (2), |Δe3| ≤ 2^20
+    // (2^-8 rad), |e3| ≤ 2^26 (1/4 rad) lsb: rows 1, 2 below 2^61 + 2^60 + 2·2^60, row 3 below
+    // 2^59 + 2^62 + 2^60, all below 2^63: the same sums without overflow checks.
+    const auto row = [&](SeamError d, Gain k, SeamError e, std::size_t i) {
+      return fx::Wide<57>::from_raw((d * inv_period_).raw() * 16 + (k * e).raw() + (w[i][0] * rho).raw() +
+                                    (w[i][1] * kappa).raw());
+    };
+    const fx::Wide<57> z3 = fx::Wide<57>::from_raw((d3 * inv_period_).raw() * 512 + (k_[2] * prev_e3_).raw() * 32 +
+                                                   (w[2][1] * kappa).raw());
+    return {fx::narrow<PeRate>(row(d1, k_[0], prev_e1_, 0), sat), fx::narrow<PeRate>(row(d2, k_[1], prev_e2_, 1), sat),
+            fx::narrow<PeRate>(z3, sat)};
+  }
+  const auto model = [&](std::size_t i) {
+    // Q57; two products below 2^62 each (θ̂ > 0, plus_bounded): |sum| < 2^63.
+    return plus_bounded(w[i][0] * rho, w[i][1] * kappa);
+  };
   const fx::Wide<57> z1 = up<57>(d1 * inv_period_) + k_[0] * prev_e1_ + model(0);
   const fx::Wide<57> z2 = up<57>(d2 * inv_period_) + k_[1] * prev_e2_ + model(1);
-  // Row 3 at Q57 (±64 rad/s): Angle·InvPeriod is Q48, Gain·Angle Q52.
-  const fx::Wide<57> z3 = up<57>(d3 * inv_period_) + up<57>(k_[2] * prev_e3_) + prev_W_[2][1] * prev_theta_.kappa;
+  const fx::Wide<57> z3 = up<57>(d3 * inv_period_) + up<57>(k_[2] * prev_e3_) + w[2][1] * kappa;
   return {fx::narrow<PeRate>(z1, sat), fx::narrow<PeRate>(z2, sat), fx::narrow<PeRate>(z3, sat)};
 }
 
