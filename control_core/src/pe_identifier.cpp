@@ -95,6 +95,12 @@ PeRate filtered(PeRate a, PeRate b, FilterGain alpha, FilterGain one_minus_alpha
   return PeRate::from_raw(static_cast<std::int32_t>((sum + (std::int64_t{1} << 30)) >> 31));
 }
 
+// |x| ≤ 2^b exactly when magnitude(x) < 2^b: x ^ (x >> 31) is x for x ≥ 0 and −x − 1 below.
+template <class T>
+std::uint32_t magnitude(T x) {
+  return static_cast<std::uint32_t>(x.raw() ^ (x.raw() >> 31));
+}
+
 // a + b without the int64 overflow check, for sums whose bound (stated where they are formed) is
 // below 2^63. A θ̂ component lies in [1/hi, 1/lo] ⊂ (1/4, 4) (projection), so 0 < raw(θ̂) < 2^31
 // and any PeRate × θ̂ has |raw| < 2^31·2^31 = 2^62.
@@ -139,8 +145,17 @@ Regressor pe_regressor(const Inputs& in, const Configuration& conf, const JointT
   const Rate sw = fx::narrow<Rate>(platform.omega_Pd * inv_kappa, sat);
   const Trig c = trig.e6.cos, s = trig.e6.sin;
   // Lever arms of the turn-rate column, Q59 (±16 m).
-  const Length arm1 = fx::narrow<Length>(up<59>(in.e2) + conf.y_hat * c - conf.x_hat * s, sat);
-  const Length arm2 = fx::narrow<Length>(-up<59>(in.e1) - conf.y_hat * s - conf.x_hat * c, sat);
+  Length arm1{}, arm2{};
+  if (((magnitude(conf.x_hat) | magnitude(conf.y_hat)) >> 30) == 0) {
+    // |x̂|, |ŷ| ≤ 2^30 lsb (2 m): each product with a Trig ≤ 2^61, e1,2 at Q59 ≤ 2^57, so
+    // |sum| ≤ 2^57 + 2^62 < 2^63: the same sums without overflow checks.
+    const auto p = [](Length a, Trig b) { return (a * b).raw(); };
+    arm1 = fx::narrow<Length>(fx::Wide<59>::from_raw(up<59>(in.e2).raw() + p(conf.y_hat, c) - p(conf.x_hat, s)), sat);
+    arm2 = fx::narrow<Length>(fx::Wide<59>::from_raw(-up<59>(in.e1).raw() - p(conf.y_hat, s) - p(conf.x_hat, c)), sat);
+  } else {
+    arm1 = fx::narrow<Length>(up<59>(in.e2) + conf.y_hat * c - conf.x_hat * s, sat);
+    arm2 = fx::narrow<Length>(-up<59>(in.e1) - conf.y_hat * s - conf.x_hat * c, sat);
+  }
   Regressor w;
   w[0] = {fx::narrow<PeRate>(-(sv * c), sat), fx::narrow<PeRate>(sw * arm1, sat)};
   w[1] = {fx::narrow<PeRate>(sv * s, sat), fx::narrow<PeRate>(sw * arm2, sat)};

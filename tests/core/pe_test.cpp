@@ -112,7 +112,8 @@ TEST(PeIdentifier, MatchesDoubleReferenceTickByTick) {
 // A platform speed of about 4.5 m/s (beyond what the wheel-rate formats allow the whole controller,
 // hence the identifier alone with hand-made tick values): W_f(1, 1) = −v·cos e6/ρ̂ is beyond ±2,
 // so m², g and z take their overflow-checked sums (the unchecked ones need every factor within
-// ±2), and the identifier still follows the double reference without saturating.
+// ±2), x̂_E = 2.1 m does the same for the lever arms (theirs need |x̂_E|, |ŷ_E| ≤ 2 m), and the
+// identifier still follows the double reference without saturating.
 TEST(PeIdentifier, LargeRegressorTakesCheckedSumsAndMatchesReference) {
   const Config cfg = paper_config(WheelLaw::pe);
   Saturation sat;
@@ -134,7 +135,7 @@ TEST(PeIdentifier, LargeRegressorTakesCheckedSumsAndMatchesReference) {
     trig.e6_angle = to_fixed<Angle>(0.4 + 0.1 * std::sin(0.8 * t), "e6");
     trig.e6 = fx::sincos(trig.e6_angle);
     Configuration conf{};
-    conf.x_hat = to_fixed<Length>(0.3, "x");
+    conf.x_hat = to_fixed<Length>(2.1, "x");  // beyond 2 m: the lever arms' checked sums too
     conf.y_hat = to_fixed<Length>(0.6 + 0.01 * std::cos(t), "y");
     conf.D_hat = to_fixed<Length>(0.8, "D");
     const PlatformCommand pc{to_fixed<Speed>(4.5 + 0.3 * std::sin(0.5 * t), "v"),
