@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 
 #include "support.hpp"
 #include "wmm/core/pe_identifier.hpp"
@@ -60,19 +61,24 @@ TEST(PeSkipRule, FirstTickAndReferenceChangesSkip) {
 
 // Runs the core and the double pe reference side by side; the reference gets the core's own
 // tick values (x̂_E, ŷ_E, D̂, e6, v_Pd, ω_Pd) so only the identifier's arithmetic is compared.
+// The double pe identifier with the parameters of c.
+ref::Pe reference_pe(const Config& c) {
+  ref::Pe pe;
+  pe.a10 = to_double(c.initial.a1);
+  pe.a20 = to_double(c.initial.a2);
+  pe.tau = to_double(c.pe.tau);
+  pe.vn = to_double(c.pe.v_n);
+  pe.lambda = to_double(c.pe.lambda);
+  pe.lo = to_double(c.pe.lo);
+  pe.hi = to_double(c.pe.hi);
+  return pe;
+}
+
 struct SideBySide {
   Config cfg;
   Controller ctl;
   ref::Pe pe;
-  explicit SideBySide(const Config& c) : cfg(c), ctl(c) {
-    pe.a10 = to_double(c.initial.a1);
-    pe.a20 = to_double(c.initial.a2);
-    pe.tau = to_double(c.pe.tau);
-    pe.vn = to_double(c.pe.v_n);
-    pe.lambda = to_double(c.pe.lambda);
-    pe.lo = to_double(c.pe.lo);
-    pe.hi = to_double(c.pe.hi);
-  }
+  explicit SideBySide(const Config& c) : cfg(c), ctl(c), pe(reference_pe(c)) {}
   std::array<bool, 2> step(const Inputs& in, Outputs& o) {
     o = ctl.step(in);
     const ref::Est est = est_of(o.used);
@@ -119,14 +125,7 @@ TEST(PeIdentifier, LargeRegressorTakesCheckedSumsAndMatchesReference) {
   Saturation sat;
   PeIdentifier pe;
   pe.configure(cfg, sat);
-  ref::Pe r;
-  r.a10 = to_double(cfg.initial.a1);
-  r.a20 = to_double(cfg.initial.a2);
-  r.tau = to_double(cfg.pe.tau);
-  r.vn = to_double(cfg.pe.v_n);
-  r.lambda = to_double(cfg.pe.lambda);
-  r.lo = to_double(cfg.pe.lo);
-  r.hi = to_double(cfg.pe.hi);
+  ref::Pe r = reference_pe(cfg);
   double worst_a1 = 0, worst_a2 = 0;
   for (int k = 0; k < 1000; ++k) {
     const double t = 0.01 * k;
@@ -143,12 +142,8 @@ TEST(PeIdentifier, LargeRegressorTakesCheckedSumsAndMatchesReference) {
     ASSERT_GT(std::fabs(to_double(pc.v_Pd) * to_double(trig.e6.cos)), 2.0 * 1.4);  // |W(1, 1)| > 2 for ρ̂ ≤ 1.4
     const PeIdentifier::Result res = pe.update(in, conf, trig, pc, sat);
     ref::Tick tk{};
-    tk.xE = to_double(conf.x_hat);
-    tk.yE = to_double(conf.y_hat);
-    tk.D = to_double(conf.D_hat);
-    tk.e6 = to_double(trig.e6_angle);
-    tk.vP = to_double(pc.v_Pd);
-    tk.wP = to_double(pc.omega_Pd);
+    std::tie(tk.xE, tk.yE, tk.D) = std::tuple(to_double(conf.x_hat), to_double(conf.y_hat), to_double(conf.D_hat));
+    std::tie(tk.e6, tk.vP, tk.wP) = std::tuple(to_double(trig.e6_angle), to_double(pc.v_Pd), to_double(pc.omega_Pd));
     const auto rr = r.update(in_of(in), tk, gains_of(cfg));
     ASSERT_EQ(res.skipped, rr[0]) << "tick " << k;
     ASSERT_EQ(sat.count(), 0u) << "tick " << k;
