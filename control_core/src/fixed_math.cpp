@@ -66,18 +66,6 @@ SinCos sincos_turn(std::uint64_t turn) {
           Fixed<30, unit::One>::from_raw(round_q62_to_q30(c))};
 }
 
-std::uint64_t reciprocal_q64(std::uint32_t m) {
-  // With μ = m/2^32 in [1/2, 1): y0 ≈ 1/μ from the table (relative error < 2^-8.9), then
-  // two Newton steps y ← y + y(1 - μy), each squaring the relative error and staying below 1/μ.
-  const std::int64_t y0 = kRecipSeedQ15[(m >> 23) & 255u];                               // Q15
-  const std::int64_t e0 = (std::int64_t{1} << 47) - static_cast<std::int64_t>(mul_u32(m, static_cast<std::uint32_t>(y0)));  // Q47, |e0| < 2^39
-  const std::int64_t y1 = (y0 << 15) + ((y0 * e0) >> 32);                                 // Q30, < 2^31
-  const std::int64_t e1 = (std::int64_t{1} << 62) - static_cast<std::int64_t>(mul_u32(m, static_cast<std::uint32_t>(y1)));  // Q62, 0 <= e1 < 2^45
-  const auto e1_q40 = static_cast<std::int32_t>(e1 >> 22);
-  const std::int64_t y2 = (y1 << 2) + ((y1 * e1_q40) >> 38);                              // Q32
-  return static_cast<std::uint64_t>(y2);
-}
-
 std::int32_t reciprocal_raw(std::int32_t a, int k, Saturation& sat) {
   if (a == 0) {
     sat.note();

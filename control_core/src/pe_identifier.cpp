@@ -56,12 +56,73 @@ fx::Wide<30> shifted(fx::Wide<56> w, int shift, Saturation& sat) {
   return fx::Wide<30>::from_raw(static_cast<std::int64_t>(static_cast<std::uint64_t>(raw) << -shift));
 }
 
+// 1/x at Q30 for a mantissa x in [1, 2) (Q30), and 1/x at Q27 for x in (1/16, 16) (Q27), from
+// the reciprocal kernel alone (2^64/m, never above, at most 2 below): within 0.5 lsb plus at
+// most 2^-1 lsb, i.e. one lsb, where fx::reciprocal is correctly rounded but costs twice the
+// instructions. x outside its range saturates (counted), as fx::reciprocal would.
+Mantissa inverse_mantissa(Mantissa x) {
+  const std::uint64_t y = fx::detail::reciprocal_q64(static_cast<std::uint32_t>(x.raw()) << 1);  // 2^63/x
+  return Mantissa::from_raw(static_cast<std::int32_t>((y + 4u) >> 3));  // 2^60/x in (2^29, 2^30]
+}
+template <class P>
+P inverse_q27(P x, Saturation& sat) {
+  static_assert(P::kFrac == 27);
+  if (x.raw() <= 0) {
+    sat.note();
+    return P::max();
+  }
+  const auto mag = static_cast<std::uint32_t>(x.raw());
+  const int z = __builtin_clz(mag);
+  const int e = 10 - z;  // 2^54/x = (2^(64-z)/x)·2^(z-10)
+  if (e < 2) {           // x below 2^23 lsb (1/16): 1/x at or beyond the format
+    sat.note();
+    return P::max();
+  }
+  const std::uint64_t y = fx::detail::reciprocal_q64(mag << z);
+  const std::uint64_t q = (y + (std::uint64_t{1} << (e - 1))) >> e;
+  if (q > static_cast<std::uint64_t>(INT32_MAX)) {
+    sat.note();
+    return P::max();
+  }
+  return P::from_raw(static_cast<std::int32_t>(q));
+}
+
 // One filter step a ← (1−α)·a + α·b, rounded once (half up, as narrow). With α ≥ 0 and
 // (1−α) + α = 2^31 exactly (configure) the result lies between a and b: it cannot leave the
 // format, so the sum is formed and rounded in plain int64 (|sum| ≤ 2^62), no saturation path.
 PeRate filtered(PeRate a, PeRate b, FilterGain alpha, FilterGain one_minus_alpha) {
   const std::int64_t sum = std::int64_t{a.raw()} * one_minus_alpha.raw() + std::int64_t{b.raw()} * alpha.raw();
   return PeRate::from_raw(static_cast<std::int32_t>((sum + (std::int64_t{1} << 30)) >> 31));
+}
+
+// |x| ≤ 2^b exactly when magnitude(x) < 2^b: x ^ (x >> 31) is x for x ≥ 0 and −x − 1 below.
+template <class T>
+std::uint32_t magnitude(T x) {
+  return static_cast<std::uint32_t>(x.raw() ^ (x.raw() >> 31));
+}
+
+// a + b without the int64 overflow check, for sums whose bound (stated where they are formed) is
+// below 2^63. A θ̂ component lies in [1/hi, 1/lo] ⊂ (1/4, 4) (projection), so 0 < raw(θ̂) < 2^31
+// and any PeRate × θ̂ has |raw| < 2^31·2^31 = 2^62.
+template <int F>
+fx::Wide<F> plus_bounded(fx::Wide<F> a, fx::Wide<F> b) {
+  return fx::Wide<F>::from_raw(a.raw() + b.raw(), a.overflow() || b.overflow());
+}
+
+// True when every entry of W_f·S (its zero (3, 1) aside) and of S·ε lies in [−2, 2), i.e. |raw| ≤ 2^29:
+// x ^ (x >> 31) is x for x ≥ 0 and −x − 1 below, so their OR is below 2^29 exactly then.
+bool all_below_2(const Regressor& ws, const std::array<PeRate, 3>& eps) {
+  std::uint32_t bits = 0;
+  const auto add = [&bits](PeRate x) { bits |= static_cast<std::uint32_t>(x.raw() ^ (x.raw() >> 31)); };
+  add(ws[0][0]);
+  add(ws[0][1]);
+  add(ws[1][0]);
+  add(ws[1][1]);
+  add(ws[2][1]);
+  add(eps[0]);
+  add(eps[1]);
+  add(eps[2]);
+  return bits < (std::uint32_t{1} << 29);
 }
 
 }  // namespace
@@ -84,8 +145,17 @@ Regressor pe_regressor(const Inputs& in, const Configuration& conf, const JointT
   const Rate sw = fx::narrow<Rate>(platform.omega_Pd * inv_kappa, sat);
   const Trig c = trig.e6.cos, s = trig.e6.sin;
   // Lever arms of the turn-rate column, Q59 (±16 m).
-  const Length arm1 = fx::narrow<Length>(up<59>(in.e2) + conf.y_hat * c - conf.x_hat * s, sat);
-  const Length arm2 = fx::narrow<Length>(-up<59>(in.e1) - conf.y_hat * s - conf.x_hat * c, sat);
+  Length arm1{}, arm2{};
+  if (((magnitude(conf.x_hat) | magnitude(conf.y_hat)) >> 30) == 0) {
+    // |x̂|, |ŷ| ≤ 2^30 lsb (2 m): each product with a Trig ≤ 2^61, e1,2 at Q59 ≤ 2^57, so
+    // |sum| ≤ 2^57 + 2^62 < 2^63: the same sums without overflow checks.
+    const auto p = [](Length a, Trig b) { return (a * b).raw(); };
+    arm1 = fx::narrow<Length>(fx::Wide<59>::from_raw(up<59>(in.e2).raw() + p(conf.y_hat, c) - p(conf.x_hat, s)), sat);
+    arm2 = fx::narrow<Length>(fx::Wide<59>::from_raw(-up<59>(in.e1).raw() - p(conf.y_hat, s) - p(conf.x_hat, c)), sat);
+  } else {
+    arm1 = fx::narrow<Length>(up<59>(in.e2) + conf.y_hat * c - conf.x_hat * s, sat);
+    arm2 = fx::narrow<Length>(-up<59>(in.e1) - conf.y_hat * s - conf.x_hat * c, sat);
+  }
   Regressor w;
   w[0] = {fx::narrow<PeRate>(-(sv * c), sat), fx::narrow<PeRate>(sw * arm1, sat)};
   w[1] = {fx::narrow<PeRate>(sv * s, sat), fx::narrow<PeRate>(sw * arm2, sat)};
@@ -125,15 +195,38 @@ std::array<PeRate, 3> PeIdentifier::measured_regression(const Inputs& in, Satura
   const SeamError d1 = fx::narrow<SeamError>(in.e1 - prev_e1_, sat);
   const SeamError d2 = fx::narrow<SeamError>(in.e2 - prev_e2_, sat);
   const Angle d3 = fx::wrap_angle(in.e3 - prev_e3_);
-  const auto model = [&](std::size_t row) {
-    return prev_W_[row][0] * prev_theta_.rho + prev_W_[row][1] * prev_theta_.kappa;  // Q57
-  };
   // W's entry (3, 1) is zero by construction (pe_regressor): row 3 has the κ column only.
   // Rows 1, 2 at Q57 (±64 m/s): SeamError·InvPeriod is Q53, Gain·SeamError Q57.
+  // Row 3 at Q57 (±64 rad/s): Angle·InvPeriod is Q48, Gain·Angle Q52.
+  const auto& w = prev_W_;
+  const PeParam rho = prev_theta_.rho, kappa = prev_theta_.kappa;
+  // |x| ≤ 2^b exactly when (x ^ (x >> 31)) < 2^b (it is x for x ≥ 0 and −x − 1 below).
+  const auto mag = [](auto x) { return static_cast<std::uint32_t>(x.raw() ^ (x.raw() >> 31)); };
+  const bool small = (((mag(d1) | mag(d2)) >> 27) |
+                      ((mag(prev_e1_) | mag(prev_e2_) | mag(w[0][0]) | mag(w[0][1]) | mag(w[1][0]) | mag(w[1][1]) |
+                        mag(w[2][1])) >> 29) |
+                      (mag(d3) >> 20) | (mag(prev_e3_) >> 26)) == 0;
+  if (small) {
+    // Bounds on the raw sums (0 < k < 2^31, 0 < 1/T ≤ 2^30 lsb by validation, 0 < θ̂ < 2^31 lsb by the
+    // projection), with |Δe1,2| ≤ 2^27 (1/64 m), |e1,2| ≤ 2^29 (1/16 m), |W| ≤ 2^29 (2), |Δe3| ≤ 2^20
+    // (2^-8 rad), |e3| ≤ 2^26 (1/4 rad) lsb: rows 1, 2 below 2^61 + 2^60 + 2·2^60, row 3 below
+    // 2^59 + 2^62 + 2^60, all below 2^63: the same sums without overflow checks.
+    const auto row = [&](SeamError d, Gain k, SeamError e, std::size_t i) {
+      return fx::Wide<57>::from_raw((d * inv_period_).raw() * 16 + (k * e).raw() + (w[i][0] * rho).raw() +
+                                    (w[i][1] * kappa).raw());
+    };
+    const fx::Wide<57> z3 = fx::Wide<57>::from_raw((d3 * inv_period_).raw() * 512 + (k_[2] * prev_e3_).raw() * 32 +
+                                                   (w[2][1] * kappa).raw());
+    return {fx::narrow<PeRate>(row(d1, k_[0], prev_e1_, 0), sat), fx::narrow<PeRate>(row(d2, k_[1], prev_e2_, 1), sat),
+            fx::narrow<PeRate>(z3, sat)};
+  }
+  const auto model = [&](std::size_t i) {
+    // Q57; two products below 2^62 each (θ̂ > 0, plus_bounded): |sum| < 2^63.
+    return plus_bounded(w[i][0] * rho, w[i][1] * kappa);
+  };
   const fx::Wide<57> z1 = up<57>(d1 * inv_period_) + k_[0] * prev_e1_ + model(0);
   const fx::Wide<57> z2 = up<57>(d2 * inv_period_) + k_[1] * prev_e2_ + model(1);
-  // Row 3 at Q57 (±64 rad/s): Angle·InvPeriod is Q48, Gain·Angle Q52.
-  const fx::Wide<57> z3 = up<57>(d3 * inv_period_) + up<57>(k_[2] * prev_e3_) + prev_W_[2][1] * prev_theta_.kappa;
+  const fx::Wide<57> z3 = up<57>(d3 * inv_period_) + up<57>(k_[2] * prev_e3_) + w[2][1] * kappa;
   return {fx::narrow<PeRate>(z1, sat), fx::narrow<PeRate>(z2, sat), fx::narrow<PeRate>(z3, sat)};
 }
 
@@ -154,7 +247,7 @@ void PeIdentifier::set_estimates(Saturation& sat) {
   // 1/4 < lo < 1 < hi < 4 (validation), ρ̂κ̂ < 16 and 1/(ρ̂κ̂) < 16: both fit Q27 (±16).
   using Product = fx::Fixed<27, u::One>;  // ±16, 7.5e-9
   const Product p = fx::narrow<Product>(theta_.rho * theta_.kappa, sat);
-  const Product inv_p = fx::reciprocal<Product>(p, sat);
+  const Product inv_p = inverse_q27(p, sat);
   inv_rho_ = fx::narrow<PeInvParam>(theta_.kappa * inv_p, sat);
   inv_kappa_ = fx::narrow<PeInvParam>(theta_.rho * inv_p, sat);
   wheel_.a1 = fx::narrow<InvLength>(initial_.a1 * inv_rho_, sat);
@@ -194,17 +287,27 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
     // m² = v_n² + Σ S_ii·|row i of W_f|² and g = W_fᵀ·S·ε, both exact at Q56 (±128).
     fx::Wide<56> m2 = v_n_squared_;
     std::array<fx::Wide<56>, 2> g{};
-    for (std::size_t i = 0; i < 3; ++i) {
-      for (std::size_t j = 0; j < 2; ++j) {
-        if (i == 2 && j == 0) continue;  // zero
-        m2 = m2 + ws[i][j] * ws[i][j];
-        g[j] = g[j] + ws[i][j] * eps[i];
+    if (all_below_2(ws, eps)) {
+      // Every factor |raw| ≤ 2^29, so each product ≤ 2^58: m² ≤ 2^62 (v_n²) + 5·2^58 and |g_j| ≤ 3·2^58,
+      // both below 2^63, so the sums are formed without overflow checks (same values).
+      const auto p = [](PeRate a, PeRate b) { return (a * b).raw(); };
+      m2 = fx::Wide<56>::from_raw(v_n_squared_.raw() + p(ws[0][0], ws[0][0]) + p(ws[0][1], ws[0][1]) +
+                                  p(ws[1][0], ws[1][0]) + p(ws[1][1], ws[1][1]) + p(ws[2][1], ws[2][1]));
+      g[0] = fx::Wide<56>::from_raw(p(ws[0][0], eps[0]) + p(ws[1][0], eps[1]));
+      g[1] = fx::Wide<56>::from_raw(p(ws[0][1], eps[0]) + p(ws[1][1], eps[1]) + p(ws[2][1], eps[2]));
+    } else {
+      for (std::size_t i = 0; i < 3; ++i) {
+        for (std::size_t j = 0; j < 2; ++j) {
+          if (i == 2 && j == 0) continue;  // zero
+          m2 = m2 + ws[i][j] * ws[i][j];
+          g[j] = g[j] + ws[i][j] * eps[i];
+        }
       }
+      if (m2.overflow() || g[0].overflow() || g[1].overflow()) sat.note();  // far outside the envelope
     }
-    if (m2.overflow() || g[0].overflow() || g[1].overflow()) sat.note();  // far outside the envelope
     // θ̂ ← θ̂_k + (T/τ)·g/m², with m² = mantissa·2^shift (raw) so that g/m² loses no precision.
     const Normalised n = normalise(m2);
-    const Mantissa inv_mantissa = fx::reciprocal<Mantissa>(n.mantissa, sat);
+    const Mantissa inv_mantissa = inverse_mantissa(n.mantissa);
     const StepGain gain = fx::narrow<StepGain>(step_gain_ * inv_mantissa, sat);
     std::array<PeParam, 2> next{};
     for (std::size_t j = 0; j < 2; ++j) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 
 #include "support.hpp"
 #include "wmm/core/pe_identifier.hpp"
@@ -60,19 +61,24 @@ TEST(PeSkipRule, FirstTickAndReferenceChangesSkip) {
 
 // Runs the core and the double pe reference side by side; the reference gets the core's own
 // tick values (x̂_E, ŷ_E, D̂, e6, v_Pd, ω_Pd) so only the identifier's arithmetic is compared.
+// The double pe identifier with the parameters of c.
+ref::Pe reference_pe(const Config& c) {
+  ref::Pe pe;
+  pe.a10 = to_double(c.initial.a1);
+  pe.a20 = to_double(c.initial.a2);
+  pe.tau = to_double(c.pe.tau);
+  pe.vn = to_double(c.pe.v_n);
+  pe.lambda = to_double(c.pe.lambda);
+  pe.lo = to_double(c.pe.lo);
+  pe.hi = to_double(c.pe.hi);
+  return pe;
+}
+
 struct SideBySide {
   Config cfg;
   Controller ctl;
   ref::Pe pe;
-  explicit SideBySide(const Config& c) : cfg(c), ctl(c) {
-    pe.a10 = to_double(c.initial.a1);
-    pe.a20 = to_double(c.initial.a2);
-    pe.tau = to_double(c.pe.tau);
-    pe.vn = to_double(c.pe.v_n);
-    pe.lambda = to_double(c.pe.lambda);
-    pe.lo = to_double(c.pe.lo);
-    pe.hi = to_double(c.pe.hi);
-  }
+  explicit SideBySide(const Config& c) : cfg(c), ctl(c), pe(reference_pe(c)) {}
   std::array<bool, 2> step(const Inputs& in, Outputs& o) {
     o = ctl.step(in);
     const ref::Est est = est_of(o.used);
@@ -105,6 +111,47 @@ TEST(PeIdentifier, MatchesDoubleReferenceTickByTick) {
   // ... and the fixed-point identifier follows the double one: W, z, ε carry 3.7e-9 (Q28) on
   // signals ~1e-3..1e-2, i.e. ~1e-6 relative per step, filtered and integrated with gain T/τ.
   std::printf("pe fixed vs double over 6000 ticks: max relative |Δâ1| %.3g, |Δâ2| %.3g\n", worst_a1, worst_a2);
+  EXPECT_LT(worst_a1, 3e-6);
+  EXPECT_LT(worst_a2, 3e-6);
+}
+
+// A platform speed of about 4.5 m/s (beyond what the wheel-rate formats allow the whole controller,
+// hence the identifier alone with hand-made tick values): W_f(1, 1) = −v·cos e6/ρ̂ is beyond ±2,
+// so m², g and z take their overflow-checked sums (the unchecked ones need every factor within
+// ±2), x̂_E = 2.1 m does the same for the lever arms (theirs need |x̂_E|, |ŷ_E| ≤ 2 m), and the
+// identifier still follows the double reference without saturating.
+TEST(PeIdentifier, LargeRegressorTakesCheckedSumsAndMatchesReference) {
+  const Config cfg = paper_config(WheelLaw::pe);
+  Saturation sat;
+  PeIdentifier pe;
+  pe.configure(cfg, sat);
+  ref::Pe r = reference_pe(cfg);
+  double worst_a1 = 0, worst_a2 = 0;
+  for (int k = 0; k < 1000; ++k) {
+    const double t = 0.01 * k;
+    const Inputs in = sequence_inputs(k, 4.0, 0.5);
+    JointTrig trig{};
+    trig.e6_angle = to_fixed<Angle>(0.4 + 0.1 * std::sin(0.8 * t), "e6");
+    trig.e6 = fx::sincos(trig.e6_angle);
+    Configuration conf{};
+    conf.x_hat = to_fixed<Length>(2.1, "x");  // beyond 2 m: the lever arms' checked sums too
+    conf.y_hat = to_fixed<Length>(0.6 + 0.01 * std::cos(t), "y");
+    conf.D_hat = to_fixed<Length>(0.8, "D");
+    const PlatformCommand pc{to_fixed<Speed>(4.5 + 0.3 * std::sin(0.5 * t), "v"),
+                             to_fixed<Rate>(0.5 + 0.2 * std::cos(0.7 * t), "w")};
+    ASSERT_GT(std::fabs(to_double(pc.v_Pd) * to_double(trig.e6.cos)), 2.0 * 1.4);  // |W(1, 1)| > 2 for ρ̂ ≤ 1.4
+    const PeIdentifier::Result res = pe.update(in, conf, trig, pc, sat);
+    ref::Tick tk{};
+    std::tie(tk.xE, tk.yE, tk.D) = std::tuple(to_double(conf.x_hat), to_double(conf.y_hat), to_double(conf.D_hat));
+    std::tie(tk.e6, tk.vP, tk.wP) = std::tuple(to_double(trig.e6_angle), to_double(pc.v_Pd), to_double(pc.omega_Pd));
+    const auto rr = r.update(in_of(in), tk, gains_of(cfg));
+    ASSERT_EQ(res.skipped, rr[0]) << "tick " << k;
+    ASSERT_EQ(sat.count(), 0u) << "tick " << k;
+    worst_a1 = std::max(worst_a1, std::fabs(to_double(pe.wheel_params().a1) - r.a1()) / r.a1());
+    worst_a2 = std::max(worst_a2, std::fabs(to_double(pe.wheel_params().a2) - r.a2()) / r.a2());
+  }
+  EXPECT_GT(std::fabs(r.rho - 1.0) + std::fabs(r.kappa - 1.0), 1e-3);  // the estimates moved
+  std::printf("pe fixed vs double, v_P ≈ 4.5 m/s: max relative |Δâ1| %.3g, |Δâ2| %.3g\n", worst_a1, worst_a2);
   EXPECT_LT(worst_a1, 3e-6);
   EXPECT_LT(worst_a2, 3e-6);
 }

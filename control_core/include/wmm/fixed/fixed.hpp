@@ -156,9 +156,14 @@ constexpr Wide<F> operator-(Wide<F> a, Fixed<F, U> b) {
   return a - b.wide();
 }
 // The product of two int32 always fits an int64, so this is exact.
+// The empty asm (no instruction) only hides where x and y came from: for an operand just made by
+// narrow() from an int64, GCC would otherwise multiply the whole int64 (three multiplies on a
+// 32-bit core) instead of one 32×32→64 SMULL. Same value either way.
 template <int Fa, class Ua, int Fb, class Ub>
 constexpr Wide<Fa + Fb> operator*(Fixed<Fa, Ua> a, Fixed<Fb, Ub> b) {
-  return Wide<Fa + Fb>::from_raw(std::int64_t{a.raw()} * std::int64_t{b.raw()});
+  std::int32_t x = a.raw(), y = b.raw();
+  if (!std::is_constant_evaluated()) __asm__("" : "+r"(x), "+r"(y));
+  return Wide<Fa + Fb>::from_raw(std::int64_t{x} * std::int64_t{y});
 }
 
 // --- rounding and saturation -------------------------------------------------------------
@@ -166,13 +171,27 @@ constexpr Wide<Fa + Fb> operator*(Fixed<Fa, Ua> a, Fixed<Fb, Ub> b) {
 // Rounds a Wide into the format of R; saturates (and counts it) when out of range.
 template <class R, int F>
 [[nodiscard]] constexpr R narrow(Wide<F> w, Saturation& sat) {
-  const Wide<R::kFrac> a = w.template align<R::kFrac>();
-  // In range iff the int64 is the sign extension of its low word (one compare on 32-bit cores).
-  if (a.overflow() || static_cast<std::int64_t>(static_cast<std::int32_t>(a.raw())) != a.raw()) {
-    sat.note();
-    return (a.raw() < 0) ? R::min() : R::max();
+  if constexpr (F - R::kFrac >= 1 && F - R::kFrac <= 31) {
+    // Same result as the align<R::kFrac>() path below, in fewer steps: raw + half, then one shift. The
+    // sum wraps only for raw > INT64_MAX − half, and then the shifted value is below −2^31
+    // (s ≤ 31), so it saturates like any other out-of-range value, towards the sign of raw.
+    constexpr int s = F - R::kFrac;
+    const auto t = static_cast<std::int64_t>(static_cast<std::uint64_t>(w.raw()) + (std::uint64_t{1} << (s - 1)));
+    const std::int64_t r = t >> s;
+    if (w.overflow() || static_cast<std::int64_t>(static_cast<std::int32_t>(r)) != r) {
+      sat.note();
+      return (w.raw() < 0) ? R::min() : R::max();
+    }
+    return R::from_raw(static_cast<std::int32_t>(r));
+  } else {
+    const Wide<R::kFrac> a = w.template align<R::kFrac>();
+    // In range iff the int64 is the sign extension of its low word (one compare on 32-bit cores).
+    if (a.overflow() || static_cast<std::int64_t>(static_cast<std::int32_t>(a.raw())) != a.raw()) {
+      sat.note();
+      return (a.raw() < 0) ? R::min() : R::max();
+    }
+    return R::from_raw(static_cast<std::int32_t>(a.raw()));
   }
-  return R::from_raw(static_cast<std::int32_t>(a.raw()));
 }
 
 // Same unit, another format (and any unit, if the caller says so with retag below).
