@@ -259,6 +259,11 @@ void Session::send(const M& msg) {
   write_all(buf.data(), n);
 }
 
+void flip_payload_bit(std::uint8_t* frame, std::size_t n) {
+  std::uint8_t& b = frame[n / 2];  // a payload byte: never byte 0 (COBS overhead) or the delimiter
+  b = static_cast<std::uint8_t>((b ^ 0x10u) != 0u ? b ^ 0x10u : b ^ 0x20u);  // and never a new 0x00
+}
+
 void Session::send_sensor_frame(const wire::SensorFrame& in) {
   using Kind = InjectedFault::Kind;
   const Kind kind = options_.inject.tick == in.tick ? options_.inject.kind : Kind::none;
@@ -267,10 +272,7 @@ void Session::send_sensor_frame(const wire::SensorFrame& in) {
   std::array<std::uint8_t, wire::kMaxEncoded> buf{};
   const std::size_t n = wire::encode_frame(in, tx_seq_, buf.data(), buf.size());
   tx_seq_ = static_cast<std::uint16_t>(tx_seq_ + 1u);
-  if (kind == Kind::corrupt) {
-    std::uint8_t& b = buf[n / 2];  // a payload byte; never the frame delimiter
-    b = static_cast<std::uint8_t>((b ^ 0x10u) != 0u ? b ^ 0x10u : b ^ 0x20u);
-  }
+  if (kind == Kind::corrupt) flip_payload_bit(buf.data(), n);
   write_all(buf.data(), n);
   if (kind == Kind::duplicate) write_all(buf.data(), n);
 }
@@ -368,10 +370,7 @@ FaultyTick Session::step_faulty(const wire::SensorFrame& in, Link link) {
   const std::size_t n = wire::encode_frame(in, tx_seq_, buf.data(), buf.size());
   tx_seq_ = static_cast<std::uint16_t>(tx_seq_ + 1u);
   if (link == Link::drop) return got;  // lost on the way: the firmware sees the gap next tick
-  if (link == Link::corrupt) {
-    std::uint8_t& b = buf[n / 2];  // a payload byte; never the frame delimiter
-    b = static_cast<std::uint8_t>((b ^ 0x10u) != 0u ? b ^ 0x10u : b ^ 0x20u);
-  }
+  if (link == Link::corrupt) flip_payload_bit(buf.data(), n);
   write_all(buf.data(), n);
   const std::string what = "the answer to tick " + std::to_string(in.tick);
   for (;;) {

@@ -111,8 +111,7 @@ sim::TickOutput SitlBackend::step(const sim::TickInput& in) {
   const sim::TickInput seen = as_sensed(in);
   std::vector<std::uint8_t> bytes = m.frame(to_sensor_frame(in.tick, sim::quantize_inputs(seen), seen.valid));
   if (in.link == sim::TickInput::Link::drop) bytes.clear();
-  // One flipped bit in the payload (byte 0 is COBS overhead, the last the delimiter).
-  if (in.link == sim::TickInput::Link::corrupt && bytes.size() > 8) bytes[bytes.size() / 2] ^= 0x10u;
+  if (in.link == sim::TickInput::Link::corrupt) flip_payload_bit(bytes.data(), bytes.size());
   const auto [reports, frame] = m.exchange(bytes);
   return m.trace.on_tick(in.tick, reports, frame);
 }

@@ -5,6 +5,7 @@
 // destructor, a fatal signal of this process (SIGINT/SIGTERM/SIGHUP/SIGQUIT), or this process
 // dying outright (PR_SET_PDEATHSIG in the child).
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
@@ -120,6 +121,10 @@ class Session {
   std::uint16_t tx_seq_ = 0;
   Stats stats_{};
 };
+
+// Corrupts an encoded frame of n bytes in place: one bit of a payload byte, so the receiver's
+// CRC (not its framing) catches it. Every injected corruption (PIL and sitl) goes through here.
+void flip_payload_bit(std::uint8_t* frame, std::size_t n);
 
 // Describes a firmware error report ("sequence gap: expected 12, got 14" ...).
 std::string describe(const wire::ErrorReport& e);
