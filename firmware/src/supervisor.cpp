@@ -116,11 +116,11 @@ void Supervisor::end_tick(std::uint32_t f, bool estimates_in_bounds) {
   if (state_ != State::tracking) return;
   // Projections and rate limits are the core doing its job: counted, not acted on. Persistent
   // saturation or singularity means the set-points are no longer the law's: stop.
-  saturated_run_ = (f & core::kFlagSaturated) != 0u ? static_cast<std::uint16_t>(saturated_run_ + 1u) : 0u;
-  singular_run_ = (f & core::kFlagSingularityGuard) != 0u ? static_cast<std::uint16_t>(singular_run_ + 1u) : 0u;
+  const bool saturated = count(saturated_run_, (f & core::kFlagSaturated) != 0u, limits_.max_saturated_ticks);
+  const bool singular = count(singular_run_, (f & core::kFlagSingularityGuard) != 0u, limits_.max_singular_ticks);
   if (!estimates_in_bounds) enter(State::safe_stop, Cause::estimate);
-  else if (saturated_run_ > limits_.max_saturated_ticks) enter(State::safe_stop, Cause::saturation);
-  else if (singular_run_ > limits_.max_singular_ticks) enter(State::safe_stop, Cause::singularity);
+  else if (saturated) enter(State::safe_stop, Cause::saturation);
+  else if (singular) enter(State::safe_stop, Cause::singularity);
 }
 
 }  // namespace wmm::fw
