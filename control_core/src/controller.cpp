@@ -1,6 +1,10 @@
 // Controller::step(): the equation groups of laws.hpp chained in the order of section 4.
 #include "wmm/core/controller.hpp"
 
+#include "tick_adaptation.hpp"
+#include "tick_commands.hpp"
+#include "tick_geometry.hpp"
+
 namespace wmm::core {
 
 namespace {
@@ -53,12 +57,12 @@ Outputs Controller::step(const Inputs& in) {
   std::uint32_t flags = 0;
 
   // Outputs of this tick (steps 1–4) with the estimates of this tick.
-  const JointTrig trig = joint_trig(in.theta);
-  const Configuration conf = configuration_error(trig, estimates_.links, sat);
-  const TorchCommand torch = torch_velocity(in, fx::sincos(in.e3), config_, sat);
-  const PlatformCommand platform = platform_law(torch, conf, trig, config_, sat);
-  const ArmTarget target = arm_target(torch, platform, conf, trig, sat);
-  const JointRates solved = joint_rates(trig, estimates_.links, target, rob, sat);
+  const JointTrig trig = tick::joint_trig(in.theta);
+  const Configuration conf = tick::configuration_error(trig, estimates_.links, sat);
+  const TorchCommand torch = tick::torch_velocity(in, fx::sincos(in.e3), config_, sat);
+  const PlatformCommand platform = tick::platform_law(torch, conf, trig, config_, sat);
+  const ArmTarget target = tick::arm_target(torch, platform, conf, trig, sat);
+  const JointRates solved = tick::joint_rates(trig, estimates_.links, target, rob, sat);
   std::array<Rate, 3> rates = solved.rates;
   if (solved.guarded) flags |= kFlagSingularityGuard;
   if (rob.limit_joint_rates) {
@@ -66,7 +70,7 @@ Outputs Controller::step(const Inputs& in) {
     for (Rate& r : rates) limited = clamp_symmetric(r, rob.joint_rate_max) || limited;
     if (limited) flags |= kFlagJointRateLimited;
   }
-  WheelCommand wheels = wheel_map(platform, estimates_, sat);
+  WheelCommand wheels = tick::wheel_map(platform, estimates_, sat);
   if (rob.limit_wheel_rates) {
     const bool right = clamp_symmetric(wheels.right, rob.wheel_rate_max);
     const bool left = clamp_symmetric(wheels.left, rob.wheel_rate_max);
@@ -74,11 +78,11 @@ Outputs Controller::step(const Inputs& in) {
   }
 
   // Step 5: adaptation with this tick's values; the next tick sees the updated estimates.
-  const LinkUpdate links = link_adaptation(link_acc_, in, trig, platform, rates, gains_, rob, sat);
+  const LinkUpdate links = tick::link_adaptation(link_acc_, in, trig, platform, rates, gains_, rob, sat);
   if (links.projected) flags |= kFlagLinkProjected;
   switch (config_.wheel_law) {
     case WheelLaw::paper: {
-      const PaperWheelUpdate a = wheel_adaptation_paper(wheel_acc_, conf, platform, gains_, sat);
+      const PaperWheelUpdate a = tick::wheel_adaptation_paper(wheel_acc_, conf, platform, gains_, sat);
       wheel_acc_ = a.acc;
       estimates_.a1 = a.params.a1;
       estimates_.a2 = a.params.a2;

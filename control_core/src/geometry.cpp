@@ -1,86 +1,17 @@
-// Joint trigonometry, configuration error (eqs. 30, 31) and the closed-form Ĵ⁻¹ (eq. 13).
-#include <cstdint>
-
-#include "wide_sum.hpp"
-#include "wmm/core/laws.hpp"
+// Public entry points of tick_geometry.hpp (the tests call the equation groups one by one).
+#include "tick_geometry.hpp"
 
 namespace wmm::core {
 
-using detail::negated;
-using detail::up;
-
-namespace {
-constexpr Angle kHalfPi = Angle::from(1.5707963267948966);
-constexpr Trig kSinQuarterPi = Trig::from(0.70710678118654752);  // sin(π/4) = sin(3π/4)
-}  // namespace
-
-namespace {
-// sin/cos of a + b from those of a and b (angle addition): the Q60 sums of two Q30·Q30 products
-// are exact (|sum| ≤ 2^61) and rounded once to Q30 (half up). 4 multiplies instead of a sincos.
-SinCos angle_sum(const SinCos& a, const SinCos& b) {
-  const std::int64_t as = a.sin.raw(), ac = a.cos.raw(), bs = b.sin.raw(), bc = b.cos.raw();
-  constexpr std::int64_t kHalf = std::int64_t{1} << 29;
-  const std::int64_t s = as * bc + ac * bs;
-  const std::int64_t c = ac * bc - as * bs;
-  return {Trig::from_raw(static_cast<std::int32_t>((s + kHalf) >> 30)),
-          Trig::from_raw(static_cast<std::int32_t>((c + kHalf) >> 30))};
-}
-}  // namespace
-
-JointTrig joint_trig(const std::array<Angle, 3>& theta) {
-  JointTrig t;
-  t.t1 = fx::sincos(theta[0]);
-  t.t2 = fx::sincos(theta[1]);
-  t.t3 = fx::sincos(theta[2]);
-  // The recurring sums share these three evaluations (each error ≤ 7e-10; a sum adds ≤ 0.5 lsb).
-  t.t12 = angle_sum(t.t1, t.t2);
-  t.t23 = angle_sum(t.t2, t.t3);
-  t.t123 = angle_sum(t.t12, t.t3);
-  t.e6_angle = fx::wrap_angle(theta[0] + theta[1] + theta[2] - kHalfPi);
-  // e6 = θ1+θ2+θ3 − π/2 (mod 2π): sin e6 = −c123, cos e6 = s123.
-  t.e6.sin = negated(t.t123.cos);
-  t.e6.cos = t.t123.sin;
-  return t;
-}
+JointTrig joint_trig(const std::array<Angle, 3>& theta) { return tick::joint_trig(theta); }
 
 Configuration configuration_error(const JointTrig& trig, const std::array<Length, 3>& L, Saturation& sat) {
-  // Sums of Length·Trig products at Q59 (±16 m), each rounded once.
-  const fx::Wide<59> x = L[0] * trig.t1.cos + L[1] * trig.t12.cos + L[2] * trig.t123.cos;
-  const fx::Wide<59> y = L[0] * trig.t1.sin + L[1] * trig.t12.sin + L[2] * trig.t123.sin;
-  const fx::Wide<59> d = L[0] * kSinQuarterPi + L[1] * kSinQuarterPi + up<59>(L[2]);
-  Configuration c;
-  c.x_hat = fx::narrow<Length>(x, sat);
-  c.y_hat = fx::narrow<Length>(y, sat);
-  c.D_hat = fx::narrow<Length>(d, sat);
-  c.e4 = c.x_hat;
-  c.e5 = fx::narrow<Length>(y - d, sat);
-  c.e6 = trig.e6_angle;
-  return c;
+  return tick::configuration_error(trig, L, sat);
 }
 
 JointRates joint_rates(const JointTrig& trig, const std::array<Length, 3>& L, const ArmTarget& t,
                        const Robustness& rob, Saturation& sat) {
-  bool guarded = false;
-  Trig s2 = trig.t2.sin;
-  if (rob.singularity_guard && s2 < rob.sin_theta2_min && negated(s2) < rob.sin_theta2_min) {
-    s2 = (s2 >= Trig::zero()) ? rob.sin_theta2_min : negated(rob.sin_theta2_min);
-    guarded = true;
-  }
-  // Ĵ's third row gives θ̇3 = φ̇ − (θ̇1 + θ̇2); with it, rows 1, 2 are a 2×2 system in θ̇1 and
-  // θ̇1 + θ̇2 whose determinant is L̂1·L̂2·sin θ2:
-  //   θ̇1 = (ẋ c12 + ẏ s12 + L̂3 s3·φ̇) / (L̂1 sin θ2),
-  //   θ̇1 + θ̇2 = −(ẋ c1 + ẏ s1 + L̂3 s23·φ̇) / (L̂2 sin θ2).
-  // Numerators at Q58 (±32 m/s; Speed·Trig is Q58, Length·Rate Q55), denominators Length·Trig at
-  // Q59, both exact; each quotient is formed at Rate's Q26 from their normalised mantissas.
-  const Length l3s3 = fx::narrow<Length>(L[2] * trig.t3.sin, sat);
-  const Length l3s23 = fx::narrow<Length>(L[2] * trig.t23.sin, sat);
-  const fx::Wide<58> n1 = t.x_dot * trig.t12.cos + t.y_dot * trig.t12.sin + up<58>(l3s3 * t.phi_dot);
-  const fx::Wide<58> n2 = t.x_dot * trig.t1.cos + t.y_dot * trig.t1.sin + up<58>(l3s23 * t.phi_dot);
-  const fx::Wide<26> q1 = fx::quotient<26>(n1, L[0] * s2);             // θ̇1
-  const fx::Wide<26> q12 = fx::quotient<26>(n2, L[1] * negated(s2));  // θ̇1 + θ̇2
-  const Rate r1 = fx::narrow<Rate>(q1, sat);
-  // θ̇2 and θ̇3 from the rounded θ̇1: the three rates sum to φ̇ exactly (Ĵ row 3).
-  return {{r1, fx::narrow<Rate>(q12 - r1, sat), fx::narrow<Rate>(t.phi_dot.wide() - q12, sat)}, guarded};
+  return tick::joint_rates(trig, L, t, rob, sat);
 }
 
 }  // namespace wmm::core

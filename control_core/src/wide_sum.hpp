@@ -3,6 +3,9 @@
 // summed before their one rounding.
 #include "wmm/fixed/fixed.hpp"
 
+// The tick's equation groups (tick_*.hpp) are forced inline into Controller::step().
+#define WMM_TICK_INLINE [[gnu::always_inline]] inline
+
 namespace wmm::core::detail {
 
 template <int G, int F>

@@ -8,6 +8,7 @@
 
 #include "support.hpp"
 #include "wmm/core/laws.hpp"
+#include "wmm/fixed/bounded.hpp"
 
 namespace wmm::core::test {
 namespace {
@@ -27,6 +28,23 @@ struct LawsTest : ::testing::Test {
   }
   Config cfg = paper_config();
 };
+
+// The tick's unchecked sums (wmm/fixed/bounded.hpp) assume |raw| ≤ fx::kTrigRaw for every sine and
+// cosine, including the angle sums built from them.
+TEST_F(LawsTest, JointTrigStaysWithinTheTrigBound) {
+  std::int64_t worst = 0;
+  const auto check = [&worst](fx::SinCos s) {
+    for (const std::int64_t r : {std::int64_t{s.sin.raw()}, std::int64_t{s.cos.raw()}}) worst = std::max(worst, r < 0 ? -r : r);
+  };
+  for (int n = 0; n < 200000; ++n) {
+    std::array<Angle, 3> th{};
+    for (Angle& a : th) a = Angle::from_raw(static_cast<std::int32_t>(rng()));
+    if (n % 4 == 0) th[1] = Angle::from_raw(static_cast<std::int32_t>(-th[0].raw() + static_cast<std::int32_t>(rng() % 64) - 32));
+    const JointTrig t = joint_trig(th);
+    for (const fx::SinCos& s : {t.t1, t.t2, t.t3, t.t12, t.t23, t.t123, t.e6}) check(s);
+  }
+  EXPECT_LE(static_cast<std::uint64_t>(worst), fx::kTrigRaw);
+}
 
 TEST_F(LawsTest, JointTrigSharesAnglesAndWrapsE6) {
   for (int n = 0; n < 2000; ++n) {

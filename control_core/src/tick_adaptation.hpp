@@ -1,0 +1,67 @@
+#pragma once
+// Step 5: link-length law (eq. 29) and wheel law `paper` (eqs. 47, 48 as printed).
+// Defined here, inline, so that Controller::step() compiles as one function (the public
+// functions of laws.hpp wrap these for the tests); internal to control_core.
+#include <cstdint>
+
+#include "wmm/fixed/bounded.hpp"
+#include "wide_sum.hpp"
+#include "wmm/core/laws.hpp"
+
+namespace wmm::core::tick {
+
+using fx::exact;
+using fx::kAnyRaw;
+using fx::kTrigRaw;
+using detail::up;
+
+WMM_TICK_INLINE LinkUpdate link_adaptation(const std::array<LinkAccumulator, 3>& acc, const Inputs& in, const JointTrig& trig,
+                           const PlatformCommand& platform, const std::array<Rate, 3>& theta_dot,
+                           const DerivedGains& gains, const Robustness& rob, Saturation& sat) {
+  // Ωi: platform turn rate plus the joint rates up to link i (sums of Rate words: exact).
+  const auto o1 = exact<26>(platform.omega_Pd) + exact<26>(theta_dot[0]);
+  const auto o2 = o1 + exact<26>(theta_dot[1]);
+  const auto o3 = o2 + exact<26>(theta_dot[2]);
+  const std::array<Rate, 3> omega = {fx::narrow<Rate>(o1.wide(), sat), fx::narrow<Rate>(o2.wide(), sat),
+                                     fx::narrow<Rate>(o3.wide(), sat)};
+  // e1·cos βi − e2·sin βi with β = (θ2+θ3, θ3, 0); Q63 holds |e|·|trig| sums below 1 m.
+  const auto et = [](SeamError e, Trig t) { return exact<63, kAnyRaw, kTrigRaw>(e, t); };
+  const std::array<SeamError, 3> seam = {
+      fx::narrow<SeamError>((et(in.e1, trig.t23.cos) - et(in.e2, trig.t23.sin)).wide(), sat),
+      fx::narrow<SeamError>((et(in.e1, trig.t3.cos) - et(in.e2, trig.t3.sin)).wide(), sat),
+      in.e1,
+  };
+  // Q59 (±16 m): LinkStepGain·SeamRate is Q59. Aggregates built whole (no zero-fill first).
+  const auto step = [&](std::size_t i) {
+    const SeamRate drive = fx::narrow<SeamRate>(omega[i] * seam[i], sat);  // Q59
+    return acc[i] + gains.link_step[i] * drive;
+  };
+  std::array<LinkAccumulator, 3> next = {step(0), step(1), step(2)};
+  std::array<Length, 3> links = {fx::narrow<Length>(next[0], sat), fx::narrow<Length>(next[1], sat),
+                                 fx::narrow<Length>(next[2], sat)};
+  bool projected = false;
+  if (rob.project_links) {
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (links[i] < rob.link_min || links[i] > rob.link_max) {
+        links[i] = (links[i] < rob.link_min) ? rob.link_min : rob.link_max;
+        next[i] = up<59>(links[i]);
+        projected = true;
+      }
+    }
+  }
+  return LinkUpdate{next, links, projected};
+}
+
+WMM_TICK_INLINE PaperWheelUpdate wheel_adaptation_paper(const WheelAccumulator& acc, const Configuration& conf,
+                                        const PlatformCommand& platform, const DerivedGains& gains, Saturation& sat) {
+  // â1 ← â1 + T·γP1·e4·v_Pd (WheelStepGain·SpeedProduct is Q50).
+  const SpeedProduct e4v = fx::narrow<SpeedProduct>(conf.e4 * platform.v_Pd, sat);
+  const fx::Wide<50> a1 = acc.a1 + gains.a1_step * e4v;
+  // â2 ← â2 + T·γP2·ω_Pd·(e6 − e4·D̂); the e6 − e4·D̂ mix is the paper's (section 4b note).
+  const MixedError mix = fx::narrow<MixedError>((exact<58>(conf.e6) - exact<58>(conf.e4, conf.D_hat)).wide(), sat);
+  const MixedRate rate = fx::narrow<MixedRate>(platform.omega_Pd * mix, sat);
+  const fx::Wide<52> a2 = acc.a2 + gains.a2_step * rate;  // TurnStepGain·MixedRate is Q52
+  return PaperWheelUpdate{{a1, a2}, {fx::narrow<InvLength>(a1, sat), fx::narrow<Ratio>(a2, sat)}};
+}
+
+}  // namespace wmm::core::tick
