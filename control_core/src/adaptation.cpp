@@ -19,12 +19,18 @@ DerivedGains derive_gains(const Config& cfg, Saturation& sat) {
 LinkUpdate link_adaptation(const std::array<LinkAccumulator, 3>& acc, const Inputs& in, const JointTrig& trig,
                            const PlatformCommand& platform, const std::array<Rate, 3>& theta_dot,
                            const DerivedGains& gains, const Robustness& rob, Saturation& sat) {
-  return tick::link_adaptation(acc, in, trig, platform, theta_dot, gains, rob, sat);
+  // Accumulators from outside are settled first (laws.hpp): one out of its format saturates, counted.
+  std::array<LinkAccumulator, 3> settled = acc;
+  for (LinkAccumulator& a : settled) (void)tick::settle<Length>(a, sat);
+  return tick::link_adaptation(settled, in, trig, platform, theta_dot, gains, rob, sat);
 }
 
 PaperWheelUpdate wheel_adaptation_paper(const WheelAccumulator& acc, const Configuration& conf,
                                         const PlatformCommand& platform, const DerivedGains& gains, Saturation& sat) {
-  return tick::wheel_adaptation_paper(acc, conf, platform, gains, sat);
+  WheelAccumulator settled = acc;
+  (void)tick::settle<InvLength>(settled.a1, sat);
+  (void)tick::settle<Ratio>(settled.a2, sat);
+  return tick::wheel_adaptation_paper(settled, conf, platform, gains, sat);
 }
 
 }  // namespace wmm::core

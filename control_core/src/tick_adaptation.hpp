@@ -15,6 +15,24 @@ using fx::kAnyRaw;
 using fx::kTrigRaw;
 using detail::up;
 
+// The estimate of an accumulator (narrow); if it saturates, the accumulator is set to it, so that
+// |raw(acc)| stays within the estimate's format shifted to G (see laws.hpp).
+template <class R, int G>
+WMM_TICK_INLINE R settle(fx::Wide<G>& acc, Saturation& sat) {
+  const R r = fx::narrow<R>(acc, sat);
+  if ((r.raw() ^ (r.raw() >> 31)) == INT32_MAX) acc = up<G>(r);  // r is R::min() or R::max()
+  return r;
+}
+// |raw| of such an accumulator at G: the estimate's format plus the half lsb that rounds into it.
+template <class R, int G>
+inline constexpr std::uint64_t kSettledRaw = (fx::kAnyRaw + 1u) << (G - R::kFrac);
+
+// acc + a·b for a settled accumulator: |acc| ≤ kSettledRaw and |a·b| ≤ 2^62 keep it in an int64.
+template <class R, int G, int Fa, class Ua, int Fb, class Ub>
+WMM_TICK_INLINE fx::Wide<G> integrate(fx::Wide<G> acc, fx::Fixed<Fa, Ua> a, fx::Fixed<Fb, Ub> b) {
+  return (fx::Exact<G, kSettledRaw<R, G>>::from_raw(acc.raw()) + exact<G>(a, b)).wide();
+}
+
 WMM_TICK_INLINE LinkUpdate link_adaptation(const std::array<LinkAccumulator, 3>& acc, const Inputs& in, const JointTrig& trig,
                            const PlatformCommand& platform, const std::array<Rate, 3>& theta_dot,
                            const DerivedGains& gains, const Robustness& rob, Saturation& sat) {
@@ -34,11 +52,11 @@ WMM_TICK_INLINE LinkUpdate link_adaptation(const std::array<LinkAccumulator, 3>&
   // Q59 (±16 m): LinkStepGain·SeamRate is Q59. Aggregates built whole (no zero-fill first).
   const auto step = [&](std::size_t i) {
     const SeamRate drive = fx::narrow<SeamRate>(omega[i] * seam[i], sat);  // Q59
-    return acc[i] + gains.link_step[i] * drive;
+    return integrate<Length>(acc[i], gains.link_step[i], drive);
   };
   std::array<LinkAccumulator, 3> next = {step(0), step(1), step(2)};
-  std::array<Length, 3> links = {fx::narrow<Length>(next[0], sat), fx::narrow<Length>(next[1], sat),
-                                 fx::narrow<Length>(next[2], sat)};
+  std::array<Length, 3> links = {settle<Length>(next[0], sat), settle<Length>(next[1], sat),
+                                 settle<Length>(next[2], sat)};
   bool projected = false;
   if (rob.project_links) {
     for (std::size_t i = 0; i < 3; ++i) {
@@ -56,12 +74,13 @@ WMM_TICK_INLINE PaperWheelUpdate wheel_adaptation_paper(const WheelAccumulator& 
                                         const PlatformCommand& platform, const DerivedGains& gains, Saturation& sat) {
   // â1 ← â1 + T·γP1·e4·v_Pd (WheelStepGain·SpeedProduct is Q50).
   const SpeedProduct e4v = fx::narrow<SpeedProduct>(conf.e4 * platform.v_Pd, sat);
-  const fx::Wide<50> a1 = acc.a1 + gains.a1_step * e4v;
+  fx::Wide<50> a1 = integrate<InvLength>(acc.a1, gains.a1_step, e4v);
   // â2 ← â2 + T·γP2·ω_Pd·(e6 − e4·D̂); the e6 − e4·D̂ mix is the paper's (section 4b note).
   const MixedError mix = fx::narrow<MixedError>((exact<58>(conf.e6) - exact<58>(conf.e4, conf.D_hat)).wide(), sat);
   const MixedRate rate = fx::narrow<MixedRate>(platform.omega_Pd * mix, sat);
-  const fx::Wide<52> a2 = acc.a2 + gains.a2_step * rate;  // TurnStepGain·MixedRate is Q52
-  return PaperWheelUpdate{{a1, a2}, {fx::narrow<InvLength>(a1, sat), fx::narrow<Ratio>(a2, sat)}};
+  fx::Wide<52> a2 = integrate<Ratio>(acc.a2, gains.a2_step, rate);  // TurnStepGain·MixedRate is Q52
+  const WheelParams params = {settle<InvLength>(a1, sat), settle<Ratio>(a2, sat)};
+  return PaperWheelUpdate{{a1, a2}, params};
 }
 
 }  // namespace wmm::core::tick

@@ -57,7 +57,7 @@ WMM_TICK_INLINE ArmTarget arm_target(const TorchCommand& torch, const PlatformCo
                                exact<55>(platform.omega_Pd, conf.x_hat))
                                   .wide(),
                               sat);
-  a.phi_dot = fx::narrow<Rate>((exact<26>(torch.omega_E) - exact<26>(platform.omega_Pd)).wide(), sat);
+  a.phi_dot = fx::sub(torch.omega_E, platform.omega_Pd, sat);
   return a;
 }
 

@@ -195,6 +195,53 @@ TEST_F(LawsTest, LinkAdaptationMatchesEq29) {
   EXPECT_EQ(sat.count(), 0u);
 }
 
+// An estimate driven past its format saturates (counted) and its accumulator is set to it, so the
+// next opposite step moves it back at once (no wind-up), and an accumulator handed in from outside
+// its format is settled first instead of overflowing its update.
+TEST_F(LawsTest, LinkAccumulatorsSettleAtTheirFormat) {
+  Saturation sat;
+  const DerivedGains dg = derive_gains(cfg, sat);
+  const JointTrig trig = joint_trig(inputs(kHome, 0, 0, 0, 0, 0).theta);
+  const PlatformCommand p{Speed::zero(), Rate::zero()};
+  const std::array<Rate, 3> fast = {Rate::from(20.0), Rate::zero(), Rate::zero()};  // Ω1..3 = 20 rad/s
+  Inputs push = inputs(kHome, 0.2, 0, 0, 0, 0);  // e1 = 0.2 m: drive Ωi·e1·… of several m/s
+  std::array<LinkAccumulator, 3> acc = {Length::from(3.99).wide().align<59>(), Length::from(3.99).wide().align<59>(),
+                                        Length::from(3.99).wide().align<59>()};
+  LinkUpdate up{};
+  for (int k = 0; k < 50; ++k) {
+    up = link_adaptation(acc, push, trig, p, fast, dg, cfg.robustness, sat);
+    acc = up.acc;
+  }
+  EXPECT_GT(sat.count(), 0u);
+  bool any_saturated = false;
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (up.links[i] == Length::max()) {
+      any_saturated = true;
+      EXPECT_EQ(acc[i].raw(), Length::max().wide().align<59>().raw()) << "link " << i;
+    }
+    EXPECT_LE(acc[i].raw(), (std::int64_t{1} << 61) + (std::int64_t{1} << 29)) << "link " << i;
+  }
+  ASSERT_TRUE(any_saturated);
+  // One step the other way leaves the saturated value at once.
+  const Inputs pull = inputs(kHome, -0.2, 0, 0, 0, 0);
+  const LinkUpdate back = link_adaptation(acc, pull, trig, p, fast, dg, cfg.robustness, sat);
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (up.links[i] == Length::max()) {
+      EXPECT_LT(back.links[i], Length::max()) << "link " << i;
+    }
+  }
+  // From outside the format: settled (and counted), never wrapped to the other sign.
+  Saturation outside;
+  const std::array<LinkAccumulator, 3> huge = {LinkAccumulator::from_raw(INT64_MAX), LinkAccumulator::from_raw(INT64_MIN),
+                                               LinkAccumulator::from_raw(std::int64_t{1} << 62)};
+  const std::array<Rate, 3> still = {Rate::zero(), Rate::zero(), Rate::zero()};
+  const LinkUpdate h = link_adaptation(huge, inputs(kHome, 0, 0, 0, 0, 0), trig, p, still, dg, cfg.robustness, outside);
+  EXPECT_EQ(h.links[0], Length::max());
+  EXPECT_EQ(h.links[1], Length::min());
+  EXPECT_EQ(h.links[2], Length::max());
+  EXPECT_GE(outside.count(), 3u);
+}
+
 TEST_F(LawsTest, PaperWheelLawMatchesEqs47And48) {
   Saturation sat;
   const DerivedGains dg = derive_gains(cfg, sat);

@@ -87,6 +87,8 @@ struct DerivedGains {
 
 // The estimates are integrated at more fraction bits than their boundary format, so increments
 // below its lsb still add up as they do in the spec's law; each tick uses the rounded values.
+// An accumulator whose estimate saturates is set to the saturated estimate (no wind-up), so it
+// always lies within its estimate's format (which keeps its update free of int64 overflow).
 using LinkAccumulator = fx::Wide<59>;  // L̂i at Q59 (±16 m)
 struct WheelAccumulator {
   fx::Wide<50> a1{};  // â1 at Q50 (±8192 1/m)

@@ -194,6 +194,27 @@ template <class R, int F>
   }
 }
 
+// a + b and a − b in their own format, as narrow(a + b) would give them (saturating towards
+// the sign of the exact result, counted) in 32-bit operations.
+template <int F, class U>
+[[nodiscard]] constexpr Fixed<F, U> add(Fixed<F, U> a, Fixed<F, U> b, Saturation& sat) {
+  std::int32_t r = 0;
+  if (__builtin_add_overflow(a.raw(), b.raw(), &r)) {
+    sat.note();
+    return a.raw() < 0 ? Fixed<F, U>::min() : Fixed<F, U>::max();
+  }
+  return Fixed<F, U>::from_raw(r);
+}
+template <int F, class U>
+[[nodiscard]] constexpr Fixed<F, U> sub(Fixed<F, U> a, Fixed<F, U> b, Saturation& sat) {
+  std::int32_t r = 0;
+  if (__builtin_sub_overflow(a.raw(), b.raw(), &r)) {
+    sat.note();
+    return a.raw() < 0 ? Fixed<F, U>::min() : Fixed<F, U>::max();
+  }
+  return Fixed<F, U>::from_raw(r);
+}
+
 // Same unit, another format (and any unit, if the caller says so with retag below).
 template <class R, int F, class U>
 [[nodiscard]] constexpr R convert(Fixed<F, U> x, Saturation& sat) {
