@@ -21,12 +21,14 @@ inline constexpr std::uint64_t kAnyRaw = std::uint64_t{1} << 31;  // |raw| of an
 inline constexpr std::uint64_t kTrigRaw = (std::uint64_t{1} << 30) + 16u;
 
 namespace detail {
-// Bound arithmetic, saturating at UINT64_MAX (which then fails the static_assert).
-consteval std::uint64_t bound_mul(std::uint64_t a, std::uint64_t b) {
+// Bound arithmetic, saturating at UINT64_MAX (which then fails the static_assert). constexpr, not
+// consteval: clang 14 (clang-tidy) rejects consteval calls on template parameters; all uses are
+// template arguments, so they are folded at compile time.
+constexpr std::uint64_t bound_mul(std::uint64_t a, std::uint64_t b) {
   return (a != 0u && b > UINT64_MAX / a) ? UINT64_MAX : a * b;
 }
-consteval std::uint64_t bound_add(std::uint64_t a, std::uint64_t b) { return a > UINT64_MAX - b ? UINT64_MAX : a + b; }
-consteval std::uint64_t bound_shift(std::uint64_t a, int s) {
+constexpr std::uint64_t bound_add(std::uint64_t a, std::uint64_t b) { return a > UINT64_MAX - b ? UINT64_MAX : a + b; }
+constexpr std::uint64_t bound_shift(std::uint64_t a, int s) {
   if (s == 0) return a;
   if (s < 0) return (a >> -s) + 1u;  // floor of a negative raw can be one further from zero
   return a > (UINT64_MAX >> s) ? UINT64_MAX : a << s;
