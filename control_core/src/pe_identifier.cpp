@@ -20,20 +20,39 @@ struct Normalised {
 };
 
 Normalised normalise(fx::Wide<56> w) {
-  const std::int64_t raw = w.raw();
-  const int bits = 64 - __builtin_clzll(static_cast<unsigned long long>(raw));
-  int shift = bits - 31;
-  std::int64_t m = 0;
-  if (shift > 0) {
-    m = (raw + (std::int64_t{1} << (shift - 1))) >> shift;
-    if (m == (std::int64_t{1} << 31)) {  // rounding carried into bit 31
-      m >>= 1;
-      ++shift;
-    }
+  // t = the top 32 bits of raw (bit 31 set), raw ∈ [t, t + 1)·2^(32 − z): shift = 33 − z, and
+  // round(raw·2^-shift) = (t + 1) >> 1 (for z > 32, t is raw shifted left and even: exact).
+  const auto u = static_cast<std::uint64_t>(w.raw());  // > 0: m² ≥ v_n² > 0
+  const auto hi = static_cast<std::uint32_t>(u >> 32), lo = static_cast<std::uint32_t>(u);
+  int z = 0;
+  std::uint32_t t = 0;
+  if (hi != 0u) {
+    z = __builtin_clz(hi);
+    t = (hi << z) | ((lo >> 1) >> (31 - z));  // lo >> (32 − z), also for z = 0
   } else {
-    m = raw << -shift;
+    z = 32 + __builtin_clz(lo);
+    t = lo << (z - 32);
+  }
+  std::uint32_t m = (t >> 1) + (t & 1u);
+  int shift = 33 - z;
+  if (m == (std::uint32_t{1} << 31)) {  // rounding carried into bit 31
+    m >>= 1;
+    ++shift;
   }
   return {Mantissa::from_raw(static_cast<std::int32_t>(m)), shift};
+}
+
+// round(raw(g)·2^-shift) as NormalisedGradient (the caller reads it as g/2^shift at Q24) for
+// |raw(g)| < 2^62 and shift in [1, 63]: floor(raw·2^-(shift−1)) is at most 2^62 in magnitude, so its
+// +1 cannot wrap; beyond the format it saturates (counted), as narrow would.
+NormalisedGradient shifted_bounded(fx::Wide<56> g, int shift, Saturation& sat) {
+  const std::int64_t t = g.raw() >> (shift - 1);
+  const std::int64_t r = (t + 1) >> 1;
+  if (static_cast<std::int64_t>(static_cast<std::int32_t>(r)) != r) {
+    sat.note();
+    return r < 0 ? NormalisedGradient::min() : NormalisedGradient::max();
+  }
+  return NormalisedGradient::from_raw(static_cast<std::int32_t>(r));
 }
 
 // raw(w)·2^-shift rounded, as Wide<30> (the caller reads it as value·2^-30).
@@ -109,6 +128,14 @@ fx::Wide<F> plus_bounded(fx::Wide<F> a, fx::Wide<F> b) {
   return fx::Wide<F>::from_raw(a.raw() + b.raw(), a.overflow() || b.overflow());
 }
 
+// −x at Q28: exact (x·4) for raw(x) in (−2^29, 2^29], where −x·4 fits an int32; otherwise narrow.
+PeRate negated_rate(Rate x, Saturation& sat) {
+  if ((std::uint32_t{1} << 29) - static_cast<std::uint32_t>(x.raw()) < (std::uint32_t{1} << 30)) {
+    return PeRate::from_raw(-x.raw() * 4);
+  }
+  return fx::narrow<PeRate>(-x.wide(), sat);
+}
+
 // True when every entry of W_f·S (its zero (3, 1) aside) and of S·ε lies in [−2, 2), i.e. |raw| ≤ 2^29:
 // x ^ (x >> 31) is x for x ≥ 0 and −x − 1 below, so their OR is below 2^29 exactly then.
 bool all_below_2(const Regressor& ws, const std::array<PeRate, 3>& eps) {
@@ -159,7 +186,7 @@ Regressor pe_regressor(const Inputs& in, const Configuration& conf, const JointT
   Regressor w;
   w[0] = {fx::narrow<PeRate>(-(sv * c), sat), fx::narrow<PeRate>(sw * arm1, sat)};
   w[1] = {fx::narrow<PeRate>(sv * s, sat), fx::narrow<PeRate>(sw * arm2, sat)};
-  w[2] = {PeRate::zero(), fx::narrow<PeRate>(-sw.wide(), sat)};
+  w[2] = {PeRate::zero(), negated_rate(sw, sat)};
   return w;
 }
 
@@ -172,6 +199,7 @@ void PeIdentifier::configure(const Config& cfg, Saturation& sat) {
   v_n_squared_ = cfg.pe.v_n * cfg.pe.v_n;  // Q56, exact
   lo_ = fx::reciprocal<PeParam>(cfg.pe.hi, sat);
   hi_ = fx::reciprocal<PeParam>(cfg.pe.lo, sat);
+  theta_below_2_ = hi_ < PeParam::from(2.0);  // θ̂ ∈ [1/hi, 1/lo] = [lo_, hi_] (reset: 1 < hi_)
   k_ = {cfg.k14[0], cfg.k14[1], cfg.k14[2]};
   initial_ = {cfg.initial.a1, cfg.initial.a2};
   reset();
@@ -192,41 +220,47 @@ void PeIdentifier::reset() {
 
 std::array<PeRate, 3> PeIdentifier::measured_regression(const Inputs& in, Saturation& sat) const {
   // z = Δe/T − n_{k−1} + W_{k−1}·θ̂_{k−1}, with n = −K·e.
-  const SeamError d1 = fx::narrow<SeamError>(in.e1 - prev_e1_, sat);
-  const SeamError d2 = fx::narrow<SeamError>(in.e2 - prev_e2_, sat);
-  const Angle d3 = fx::wrap_angle(in.e3 - prev_e3_);
   // W's entry (3, 1) is zero by construction (pe_regressor): row 3 has the κ column only.
   // Rows 1, 2 at Q57 (±64 m/s): SeamError·InvPeriod is Q53, Gain·SeamError Q57.
   // Row 3 at Q57 (±64 rad/s): Angle·InvPeriod is Q48, Gain·Angle Q52.
   const auto& w = prev_W_;
   const PeParam rho = prev_theta_.rho, kappa = prev_theta_.kappa;
+  std::int32_t d1 = 0, d2 = 0, d3 = 0;
+  const bool wrapped = __builtin_sub_overflow(in.e1.raw(), prev_e1_.raw(), &d1) |
+                       __builtin_sub_overflow(in.e2.raw(), prev_e2_.raw(), &d2) |
+                       __builtin_sub_overflow(in.e3.raw(), prev_e3_.raw(), &d3);
   // |x| ≤ 2^b exactly when (x ^ (x >> 31)) < 2^b (it is x for x ≥ 0 and −x − 1 below).
-  const auto mag = [](auto x) { return static_cast<std::uint32_t>(x.raw() ^ (x.raw() >> 31)); };
-  const bool small = (((mag(d1) | mag(d2)) >> 27) |
-                      ((mag(prev_e1_) | mag(prev_e2_) | mag(w[0][0]) | mag(w[0][1]) | mag(w[1][0]) | mag(w[1][1]) |
-                        mag(w[2][1])) >> 29) |
-                      (mag(d3) >> 20) | (mag(prev_e3_) >> 26)) == 0;
+  const auto mag = [](std::int32_t x) { return static_cast<std::uint32_t>(x ^ (x >> 31)); };
+  const bool small = !wrapped && theta_below_2_ &&
+                     (((mag(d1) | mag(d2)) >> 27) | ((mag(prev_e1_.raw()) | mag(prev_e2_.raw())) >> 29) |
+                      (mag(d3) >> 20) | (mag(prev_e3_.raw()) >> 26)) == 0;
   if (small) {
-    // Bounds on the raw sums (0 < k < 2^31, 0 < 1/T ≤ 2^30 lsb by validation, 0 < θ̂ < 2^31 lsb by the
-    // projection), with |Δe1,2| ≤ 2^27 (1/64 m), |e1,2| ≤ 2^29 (1/16 m), |W| ≤ 2^29 (2), |Δe3| ≤ 2^20
-    // (2^-8 rad), |e3| ≤ 2^26 (1/4 rad) lsb: rows 1, 2 below 2^61 + 2^60 + 2·2^60, row 3 below
-    // 2^59 + 2^62 + 2^60, all below 2^63: the same sums without overflow checks.
-    const auto row = [&](SeamError d, Gain k, SeamError e, std::size_t i) {
-      return fx::Wide<57>::from_raw((d * inv_period_).raw() * 16 + (k * e).raw() + (w[i][0] * rho).raw() +
+    // Bounds on the raw sums (0 < k < 2^31, 0 < 1/T ≤ 2^30 lsb by validation, 0 < θ̂ < 2^30 lsb by
+    // theta_below_2_, |W| < 2^31), with |Δe1,2| ≤ 2^27 (1/64 m), |e1,2| ≤ 2^29 (1/16 m), |Δe3| ≤ 2^20
+    // (2^-8 rad, so Δe3 needs no wrap), |e3| ≤ 2^26 (1/4 rad) lsb, Δe·16, Δe3·512 and e3·32 fit an
+    // int32: rows 1, 2 below 2^61 + 2^60 + 2·2^61, row 3 below 2^59 + 2^62 + 2^61, all below 2^63:
+    // the same sums without overflow checks.
+    const std::int64_t inv_t = inv_period_.raw();
+    const auto row = [&](std::int32_t d, Gain k, SeamError e, std::size_t i) {
+      return fx::Wide<57>::from_raw(std::int64_t{d * 16} * inv_t + (k * e).raw() + (w[i][0] * rho).raw() +
                                     (w[i][1] * kappa).raw());
     };
-    const fx::Wide<57> z3 = fx::Wide<57>::from_raw((d3 * inv_period_).raw() * 512 + (k_[2] * prev_e3_).raw() * 32 +
+    const fx::Wide<57> z3 = fx::Wide<57>::from_raw(std::int64_t{d3 * 512} * inv_t +
+                                                   std::int64_t{k_[2].raw()} * (prev_e3_.raw() * 32) +
                                                    (w[2][1] * kappa).raw());
     return {fx::narrow<PeRate>(row(d1, k_[0], prev_e1_, 0), sat), fx::narrow<PeRate>(row(d2, k_[1], prev_e2_, 1), sat),
             fx::narrow<PeRate>(z3, sat)};
   }
+  const SeamError de1 = fx::narrow<SeamError>(in.e1 - prev_e1_, sat);
+  const SeamError de2 = fx::narrow<SeamError>(in.e2 - prev_e2_, sat);
+  const Angle de3 = fx::wrap_angle(in.e3 - prev_e3_);
   const auto model = [&](std::size_t i) {
     // Q57; two products below 2^62 each (θ̂ > 0, plus_bounded): |sum| < 2^63.
     return plus_bounded(w[i][0] * rho, w[i][1] * kappa);
   };
-  const fx::Wide<57> z1 = up<57>(d1 * inv_period_) + k_[0] * prev_e1_ + model(0);
-  const fx::Wide<57> z2 = up<57>(d2 * inv_period_) + k_[1] * prev_e2_ + model(1);
-  const fx::Wide<57> z3 = up<57>(d3 * inv_period_) + up<57>(k_[2] * prev_e3_) + w[2][1] * kappa;
+  const fx::Wide<57> z1 = up<57>(de1 * inv_period_) + k_[0] * prev_e1_ + model(0);
+  const fx::Wide<57> z2 = up<57>(de2 * inv_period_) + k_[1] * prev_e2_ + model(1);
+  const fx::Wide<57> z3 = up<57>(de3 * inv_period_) + up<57>(k_[2] * prev_e3_) + w[2][1] * kappa;
   return {fx::narrow<PeRate>(z1, sat), fx::narrow<PeRate>(z2, sat), fx::narrow<PeRate>(z3, sat)};
 }
 
@@ -267,27 +301,37 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
       W_f_ = prev_W_;
       filter_started_ = true;
     } else {
-      for (std::size_t i = 0; i < 3; ++i) {
-        z_f_[i] = filtered(z_f_[i], z[i], alpha_, one_minus_alpha_);
-        for (std::size_t j = 0; j < 2; ++j) {
-          if (i == 2 && j == 0) continue;  // W(3, 1) = 0, so W_f(3, 1) stays 0
-          W_f_[i][j] = filtered(W_f_[i][j], prev_W_[i][j], alpha_, one_minus_alpha_);
-        }
-      }
+      const auto f = [this](PeRate a, PeRate b) { return filtered(a, b, alpha_, one_minus_alpha_); };
+      z_f_ = {f(z_f_[0], z[0]), f(z_f_[1], z[1]), f(z_f_[2], z[2])};
+      W_f_[0] = {f(W_f_[0][0], prev_W_[0][0]), f(W_f_[0][1], prev_W_[0][1])};
+      W_f_[1] = {f(W_f_[1][0], prev_W_[1][0]), f(W_f_[1][1], prev_W_[1][1])};
+      W_f_[2][1] = f(W_f_[2][1], prev_W_[2][1]);  // W(3, 1) = 0, so W_f(3, 1) stays 0
     }
     // ε = z_f − W_f·θ̂_k; S = diag(1, 1, D̂²) is applied by scaling row 3 with D̂ (Q57, ±64).
     std::array<PeRate, 3> eps{};
-    for (std::size_t i = 0; i < 2; ++i) {
-      eps[i] = fx::narrow<PeRate>(up<57>(z_f_[i]) - W_f_[i][0] * theta_now.rho - W_f_[i][1] * theta_now.kappa, sat);
+    if (theta_below_2_) {
+      // |z_f·2^29| < 2^60 and each W_f·θ̂ < 2^31·2^30 (θ̂ < 2): |sum| < 2^60 + 2^62, no overflow checks.
+      const auto p = [](PeRate a, PeParam b) { return (a * b).raw(); };
+      const auto zf = [this](std::size_t i) { return std::int64_t{z_f_[i].raw()} * (std::int64_t{1} << 29); };
+      for (std::size_t i = 0; i < 2; ++i) {
+        eps[i] = fx::narrow<PeRate>(
+            fx::Wide<57>::from_raw(zf(i) - p(W_f_[i][0], theta_now.rho) - p(W_f_[i][1], theta_now.kappa)), sat);
+      }
+      eps[2] = fx::narrow<PeRate>(fx::Wide<57>::from_raw(zf(2) - p(W_f_[2][1], theta_now.kappa)), sat);
+    } else {
+      for (std::size_t i = 0; i < 2; ++i) {
+        eps[i] = fx::narrow<PeRate>(up<57>(z_f_[i]) - W_f_[i][0] * theta_now.rho - W_f_[i][1] * theta_now.kappa, sat);
+      }
+      eps[2] = fx::narrow<PeRate>(up<57>(z_f_[2]) - W_f_[2][1] * theta_now.kappa, sat);  // W_f(3, 1) = 0
     }
-    eps[2] = fx::narrow<PeRate>(up<57>(z_f_[2]) - W_f_[2][1] * theta_now.kappa, sat);  // W_f(3, 1) = 0
     Regressor ws = W_f_;
     ws[2][1] = fx::narrow<PeRate>(conf.D_hat * W_f_[2][1], sat);
     eps[2] = fx::narrow<PeRate>(conf.D_hat * eps[2], sat);
     // m² = v_n² + Σ S_ii·|row i of W_f|² and g = W_fᵀ·S·ε, both exact at Q56 (±128).
     fx::Wide<56> m2 = v_n_squared_;
     std::array<fx::Wide<56>, 2> g{};
-    if (all_below_2(ws, eps)) {
+    const bool bounded = all_below_2(ws, eps);
+    if (bounded) {
       // Every factor |raw| ≤ 2^29, so each product ≤ 2^58: m² ≤ 2^62 (v_n²) + 5·2^58 and |g_j| ≤ 3·2^58,
       // both below 2^63, so the sums are formed without overflow checks (same values).
       const auto p = [](PeRate a, PeRate b) { return (a * b).raw(); };
@@ -309,12 +353,18 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
     const Normalised n = normalise(m2);
     const Mantissa inv_mantissa = inverse_mantissa(n.mantissa);
     const StepGain gain = fx::narrow<StepGain>(step_gain_ * inv_mantissa, sat);
+    // g_j·2^-shift read at Q30 and then rounded to Q24, done as one shift by shift + 6 (one rounding):
+    // bounded, |g_j| ≤ 3·2^58 < 2^62, and shift + 6 ≤ 39 (raw(m²) < 2^63); shifted_bounded needs it ≥ 1.
+    const int gshift = n.shift + 6;
+    const bool plain_shift = bounded && gshift >= 1;
     std::array<PeParam, 2> next{};
     for (std::size_t j = 0; j < 2; ++j) {
-      // g_j·2^-shift read at Q30 and then rounded to Q24, done as one shift by shift + 6 (one rounding).
-      const fx::Wide<30> scaled = shifted(g[j], n.shift + 6, sat);
-      const NormalisedGradient ratio = fx::narrow<NormalisedGradient>(fx::Wide<24>::from_raw(scaled.raw()), sat);
-      theta_acc_[j] = theta_acc_[j] + ratio * gain;  // Q55 (±256)
+      const NormalisedGradient ratio =
+          plain_shift ? shifted_bounded(g[j], gshift, sat)
+                      : fx::narrow<NormalisedGradient>(fx::Wide<24>::from_raw(shifted(g[j], gshift, sat).raw()), sat);
+      // Q55 (±256): |θ̂ accumulator| < 2^57 (it rounds to a θ̂ in [lo_, hi_] ⊂ (1/4, 4), or is reset to
+      // one) and |ratio·gain| ≤ 2^62, so the sum stays below 2^63 without a check.
+      theta_acc_[j] = fx::Wide<55>::from_raw(theta_acc_[j].raw() + (ratio * gain).raw());
       next[j] = fx::narrow<PeParam>(theta_acc_[j], sat);
       if (project(next[j])) {
         theta_acc_[j] = up<55>(next[j]);

@@ -49,6 +49,7 @@ class PeIdentifier {
   PeParam lo_{}, hi_{};          // bounds of ρ̂, κ̂: 1/hi, 1/lo
   std::array<Gain, 3> k_{};      // K = diag(k1, k2, k3)
   WheelParams initial_{};        // a1(0), a2(0)
+  bool theta_below_2_ = false;   // hi_ < 2: every θ̂ component below 2 (raw < 2^30), for the bounded sums
 
   // State.
   PeParams theta_{};
