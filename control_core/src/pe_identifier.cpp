@@ -43,16 +43,18 @@ Normalised normalise(fx::Wide<56> w) {
 }
 
 // round(raw(g)·2^-shift) as NormalisedGradient (the caller reads it as g/2^shift at Q24) for
-// |raw(g)| < 2^62 and shift in [1, 63]: floor(raw·2^-(shift−1)) is at most 2^62 in magnitude, so its
-// +1 cannot wrap; beyond the format it saturates (counted), as narrow would.
-NormalisedGradient shifted_bounded(fx::Wide<56> g, int shift, Saturation& sat) {
-  const std::int64_t t = g.raw() >> (shift - 1);
-  const std::int64_t r = (t + 1) >> 1;
-  if (static_cast<std::int64_t>(static_cast<std::int32_t>(r)) != r) {
-    sat.note();
-    return r < 0 ? NormalisedGradient::min() : NormalisedGradient::max();
-  }
-  return NormalisedGradient::from_raw(static_cast<std::int32_t>(r));
+// shift in [2, 32], in 32-bit steps: t = floor(raw·2^-(shift−1)) from the two words, and when t fits
+// an int32, round(t/2) = (t >> 1) + (t & 1) does too. False when t does not fit (the caller then
+// takes shifted() and narrow, which round the same way and saturate).
+bool shifted_small(fx::Wide<56> g, int shift, NormalisedGradient& out) {
+  const auto u = static_cast<std::uint64_t>(g.raw());
+  const auto lo = static_cast<std::uint32_t>(u);
+  const auto hi = static_cast<std::int32_t>(static_cast<std::uint32_t>(u >> 32));
+  const int s = shift - 1;  // 1..31
+  const auto t = static_cast<std::int32_t>((lo >> s) | (static_cast<std::uint32_t>(hi) << (32 - s)));
+  if ((hi >> s) != (t >> 31)) return false;
+  out = NormalisedGradient::from_raw((t >> 1) + (t & 1));
+  return true;
 }
 
 // raw(w)·2^-shift rounded, as Wide<30> (the caller reads it as value·2^-30).
@@ -104,6 +106,21 @@ P inverse_q27(P x, Saturation& sat) {
     return P::max();
   }
   return P::from_raw(static_cast<std::int32_t>(q));
+}
+
+// 1/θ by one Newton step y ← y + y·δ, δ = 1 − θ·y, from last tick's y: the error becomes δ² plus
+// the roundings (δ truncated to Q32: < 0.5 lsb; y·δ rounded: 0.5 lsb), within 1.5 lsb of Q30 for
+// |δ| < 2^-16, and θ̂ moves far less than that per tick. False (y unchanged) otherwise, or when
+// the result would leave the format: the caller then takes the full reciprocal (which saturates).
+bool refine_inverse(PeParam theta, PeInvParam& y) {
+  const std::int64_t e = (std::int64_t{1} << 59) - (theta * y).raw();  // δ at Q59
+  if (static_cast<std::uint64_t>(e + (std::int64_t{1} << 43)) >= (std::uint64_t{1} << 44)) return false;
+  const auto e32 = static_cast<std::int32_t>(e >> 27);  // δ at Q32, |δ| ≤ 2^16 lsb
+  const auto c = static_cast<std::int32_t>((std::int64_t{y.raw()} * e32 + (std::int64_t{1} << 31)) >> 32);  // y·δ, Q30
+  std::int32_t out = 0;
+  if (__builtin_add_overflow(y.raw(), c, &out)) return false;
+  y = PeInvParam::from_raw(out);
+  return true;
 }
 
 // One filter step a ← (1−α)·a + α·b, rounded once (half up, as narrow). With α ≥ 0 and
@@ -277,13 +294,20 @@ bool PeIdentifier::project(PeParam& p) const {
 }
 
 void PeIdentifier::set_estimates(Saturation& sat) {
-  // 1/ρ̂ and 1/κ̂ from one reciprocal: 1/(ρ̂κ̂) times κ̂ and ρ̂. With θ̂ in [1/hi, 1/lo] and
-  // 1/4 < lo < 1 < hi < 4 (validation), ρ̂κ̂ < 16 and 1/(ρ̂κ̂) < 16: both fit Q27 (±16).
-  using Product = fx::Fixed<27, u::One>;  // ±16, 7.5e-9
-  const Product p = fx::narrow<Product>(theta_.rho * theta_.kappa, sat);
-  const Product inv_p = inverse_q27(p, sat);
-  inv_rho_ = fx::narrow<PeInvParam>(theta_.kappa * inv_p, sat);
-  inv_kappa_ = fx::narrow<PeInvParam>(theta_.rho * inv_p, sat);
+  // Usually one Newton step each from last tick's 1/ρ̂, 1/κ̂ (refine_inverse); otherwise both
+  // from one reciprocal: 1/(ρ̂κ̂) times κ̂ and ρ̂. With θ̂ in [1/hi, 1/lo] and 1/4 < lo < 1 < hi < 4
+  // (validation), ρ̂κ̂ < 16 and 1/(ρ̂κ̂) < 16: both fit Q27 (±16).
+  if (!(refine_inverse(theta_.rho, inv_rho_) && refine_inverse(theta_.kappa, inv_kappa_))) {
+    using Product = fx::Fixed<27, u::One>;  // ±16, 7.5e-9
+    const Product p = fx::narrow<Product>(theta_.rho * theta_.kappa, sat);
+    const Product inv_p = inverse_q27(p, sat);
+    inv_rho_ = fx::narrow<PeInvParam>(theta_.kappa * inv_p, sat);
+    inv_kappa_ = fx::narrow<PeInvParam>(theta_.rho * inv_p, sat);
+  }
+  set_wheel(sat);
+}
+
+void PeIdentifier::set_wheel(Saturation& sat) {
   wheel_.a1 = fx::narrow<InvLength>(initial_.a1 * inv_rho_, sat);
   wheel_.a2 = fx::narrow<Ratio>(initial_.a2 * inv_kappa_, sat);
 }
@@ -353,21 +377,21 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
     const Normalised n = normalise(m2);
     const Mantissa inv_mantissa = inverse_mantissa(n.mantissa);
     const StepGain gain = fx::narrow<StepGain>(step_gain_ * inv_mantissa, sat);
-    // g_j·2^-shift read at Q30 and then rounded to Q24, done as one shift by shift + 6 (one rounding):
-    // bounded, |g_j| ≤ 3·2^58 < 2^62, and shift + 6 ≤ 39 (raw(m²) < 2^63); shifted_bounded needs it ≥ 1.
+    // g_j·2^-shift read at Q30 and then rounded to Q24, done as one shift by shift + 6 (one rounding).
     const int gshift = n.shift + 6;
-    const bool plain_shift = bounded && gshift >= 1;
+    const bool word_shift = gshift >= 2 && gshift <= 32;
     std::array<PeParam, 2> next{};
     for (std::size_t j = 0; j < 2; ++j) {
-      const NormalisedGradient ratio =
-          plain_shift ? shifted_bounded(g[j], gshift, sat)
-                      : fx::narrow<NormalisedGradient>(fx::Wide<24>::from_raw(shifted(g[j], gshift, sat).raw()), sat);
+      NormalisedGradient ratio{};
+      if (!(word_shift && shifted_small(g[j], gshift, ratio))) {
+        ratio = fx::narrow<NormalisedGradient>(fx::Wide<24>::from_raw(shifted(g[j], gshift, sat).raw()), sat);
+      }
       // Q55 (±256): |θ̂ accumulator| < 2^57 (it rounds to a θ̂ in [lo_, hi_] ⊂ (1/4, 4), or is reset to
       // one) and |ratio·gain| ≤ 2^62, so the sum stays below 2^63 without a check.
       theta_acc_[j] = fx::Wide<55>::from_raw(theta_acc_[j].raw() + (ratio * gain).raw());
       next[j] = fx::narrow<PeParam>(theta_acc_[j], sat);
       if (project(next[j])) {
-        theta_acc_[j] = up<55>(next[j]);
+        theta_acc_[j] = fx::Wide<55>::from_raw(std::int64_t{next[j].raw()} * (std::int64_t{1} << 26));  // exact
         r.projected = true;
       }
     }

@@ -71,6 +71,7 @@ class PeIdentifier {
   [[nodiscard]] std::array<PeRate, 3> measured_regression(const Inputs& in, Saturation& sat) const;
   [[nodiscard]] bool project(PeParam& p) const;
   void set_estimates(Saturation& sat);
+  void set_wheel(Saturation& sat);  // â1, â2 from 1/ρ̂, 1/κ̂
 };
 
 }  // namespace wmm::core
