@@ -156,6 +156,86 @@ TEST(PeIdentifier, LargeRegressorTakesCheckedSumsAndMatchesReference) {
   EXPECT_LT(worst_a2, 3e-6);
 }
 
+// One tick of the identifier alone, with hand-made tick values (as in the test above) at a moderate
+// speed, so that z, ε, m² and g stay within the ranges of their unchecked sums.
+PeIdentifier::Result moderate_tick(PeIdentifier& pe, int k, const Inputs& in, Saturation& sat) {
+  const double t = 0.01 * k;
+  JointTrig trig{};
+  trig.e6_angle = to_fixed<Angle>(0.4 + 0.1 * std::sin(0.8 * t), "e6");
+  trig.e6 = fx::sincos(trig.e6_angle);
+  Configuration conf{};
+  conf.x_hat = to_fixed<Length>(0.5 + 0.05 * std::sin(t), "x");
+  conf.y_hat = to_fixed<Length>(0.6 + 0.01 * std::cos(t), "y");
+  conf.D_hat = to_fixed<Length>(0.8, "D");
+  const PlatformCommand pc{to_fixed<Speed>(0.5 + 0.3 * std::sin(0.5 * t), "v"),
+                           to_fixed<Rate>(0.5 + 0.2 * std::cos(0.7 * t), "w")};
+  return pe.update(in, conf, trig, pc, sat);
+}
+
+// With lo < 1/2 the bound 1/lo of θ̂ is above 2, so z and ε take their overflow-checked sums
+// (the unchecked ones rely on θ̂ < 2); on a run that never reaches that bound both identifiers
+// compute the same θ̂ and â to the bit. A jump of e1 by 0.2 m in one tick (Δe1/T = 20 m/s, beyond
+// PeRate's ±8) sends the first one to its checked sums too: both saturate and count alike.
+// On the way, â = a(0)/θ̂ to a few lsb.
+TEST(PeIdentifier, UncheckedAndCheckedSumsAgreeAndSaturateAlike) {
+  Config fast_cfg = paper_config(WheelLaw::pe);
+  Config checked_cfg = fast_cfg;
+  checked_cfg.pe.lo = Bound::from(0.45);
+  Saturation fast_sat, checked_sat;
+  PeIdentifier fast, checked;
+  fast.configure(fast_cfg, fast_sat);
+  checked.configure(checked_cfg, checked_sat);
+  for (int k = 0; k < 2000; ++k) {
+    const Inputs in = sequence_inputs(k, 0.5, 0.5);
+    const PeIdentifier::Result a = moderate_tick(fast, k, in, fast_sat);
+    const PeIdentifier::Result b = moderate_tick(checked, k, in, checked_sat);
+    ASSERT_EQ(a.skipped, b.skipped) << "tick " << k;
+    ASSERT_EQ(fast.params().rho, checked.params().rho) << "tick " << k;
+    ASSERT_EQ(fast.params().kappa, checked.params().kappa) << "tick " << k;
+    ASSERT_EQ(fast.wheel_params().a1, checked.wheel_params().a1) << "tick " << k;
+    ASSERT_EQ(fast.wheel_params().a2, checked.wheel_params().a2) << "tick " << k;
+    // â = a(0)/θ̂ whether 1/θ̂ came from the Newton step or the full reciprocal (θ̂ moves fast at first):
+    // within 1 lsb of Q27 (1/(ρ̂κ̂)) times a(0)·κ̂, about 5 lsb of â's Q24.
+    const double rho = to_double(fast.params().rho), kappa = to_double(fast.params().kappa);
+    ASSERT_NEAR(to_double(fast.wheel_params().a1), to_double(fast_cfg.initial.a1) / rho, 5.0 / (1 << 24)) << k;
+    ASSERT_NEAR(to_double(fast.wheel_params().a2), to_double(fast_cfg.initial.a2) / kappa, 5.0 / (1 << 24)) << k;
+  }
+  EXPECT_EQ(fast.projections(), 0u);
+  EXPECT_EQ(checked.projections(), 0u);
+  EXPECT_EQ(fast_sat.count(), 0u);
+  EXPECT_EQ(checked_sat.count(), 0u);
+  EXPECT_GT(std::fabs(to_double(fast.params().rho) - 1.0) + std::fabs(to_double(fast.params().kappa) - 1.0), 1e-3);
+  Inputs jump = sequence_inputs(2000, 0.5, 0.5);
+  jump.e1 = to_fixed<SeamError>(to_double(jump.e1) + 0.2, "e1");
+  EXPECT_FALSE(moderate_tick(fast, 2000, jump, fast_sat).skipped);
+  EXPECT_FALSE(moderate_tick(checked, 2000, jump, checked_sat).skipped);
+  EXPECT_GT(fast_sat.count(), 0u);
+  EXPECT_EQ(fast_sat.count(), checked_sat.count());
+  EXPECT_EQ(fast.params().rho, checked.params().rho);
+  EXPECT_EQ(fast.params().kappa, checked.params().kappa);
+}
+
+// W(3, 2) = −ω_Pd/κ̂ at Q28 (±8): exact for ω_Pd/κ̂ in (−8, 8] rad/s, saturated (and counted) beyond.
+TEST(PeRegressor, TurnRateEntrySaturatesBeyondItsFormat) {
+  const Inputs in = sequence_inputs(0, 0.0075, 0.0);
+  JointTrig trig{};
+  trig.e6 = fx::sincos(Angle::from(0.3));
+  const Configuration conf{};
+  const PeInvParam one = PeInvParam::from(1.0);
+  for (const double w : {7.9, -7.9, 8.0, -8.0 + 1.0 / (1 << 26)}) {
+    Saturation sat;
+    const Regressor r = pe_regressor(in, conf, trig, PlatformCommand{Speed::zero(), to_fixed<Rate>(w, "w")}, one, one, sat);
+    EXPECT_EQ(r[2][1].raw(), -to_fixed<Rate>(w, "w").raw() * 4) << w;
+    EXPECT_EQ(sat.count(), 0u) << w;
+  }
+  for (const double w : {-8.0, 9.0, -9.0, 31.0}) {
+    Saturation sat;
+    const Regressor r = pe_regressor(in, conf, trig, PlatformCommand{Speed::zero(), to_fixed<Rate>(w, "w")}, one, one, sat);
+    EXPECT_EQ(r[2][1], w > 0 ? PeRate::min() : PeRate::max()) << w;
+    EXPECT_EQ(sat.count(), 1u) << w;
+  }
+}
+
 TEST(PeIdentifier, ProjectionClipsAndCounts) {
   Config c = paper_config(WheelLaw::pe);
   c.pe.lo = Bound::from(0.999);
