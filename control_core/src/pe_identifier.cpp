@@ -137,6 +137,14 @@ std::uint32_t magnitude(T x) {
   return static_cast<std::uint32_t>(x.raw() ^ (x.raw() >> 31));
 }
 
+// raw(a)·raw(b) as one SMULL/SMLAL: fx's operator* hides its operands from GCC (against a full int64
+// multiply of a value just narrowed), at a register copy per reused operand; none is needed here
+// (checked on the M4 code: every product below is a 32×32 multiply).
+template <class A, class B>
+std::int64_t raw_product(A a, B b) {
+  return std::int64_t{a.raw()} * b.raw();
+}
+
 // a + b without the int64 overflow check, for sums whose bound (stated where they are formed) is
 // below 2^63. A θ̂ component lies in [1/hi, 1/lo] ⊂ (1/4, 4) (projection), so 0 < raw(θ̂) < 2^31
 // and any PeRate × θ̂ has |raw| < 2^31·2^31 = 2^62.
@@ -193,7 +201,7 @@ Regressor pe_regressor(const Inputs& in, const Configuration& conf, const JointT
   if (((magnitude(conf.x_hat) | magnitude(conf.y_hat)) >> 30) == 0) {
     // |x̂|, |ŷ| ≤ 2^30 lsb (2 m): each product with a Trig ≤ 2^61, e1,2 at Q59 ≤ 2^57, so
     // |sum| ≤ 2^57 + 2^62 < 2^63: the same sums without overflow checks.
-    const auto p = [](Length a, Trig b) { return (a * b).raw(); };
+    const auto p = [](Length a, Trig b) { return raw_product(a, b); };
     arm1 = fx::narrow<Length>(fx::Wide<59>::from_raw(up<59>(in.e2).raw() + p(conf.y_hat, c) - p(conf.x_hat, s)), sat);
     arm2 = fx::narrow<Length>(fx::Wide<59>::from_raw(-up<59>(in.e1).raw() - p(conf.y_hat, s) - p(conf.x_hat, c)), sat);
   } else {
@@ -259,12 +267,12 @@ std::array<PeRate, 3> PeIdentifier::measured_regression(const Inputs& in, Satura
     // the same sums without overflow checks.
     const std::int64_t inv_t = inv_period_.raw();
     const auto row = [&](std::int32_t d, Gain k, SeamError e, std::size_t i) {
-      return fx::Wide<57>::from_raw(std::int64_t{d * 16} * inv_t + (k * e).raw() + (w[i][0] * rho).raw() +
-                                    (w[i][1] * kappa).raw());
+      return fx::Wide<57>::from_raw(std::int64_t{d * 16} * inv_t + raw_product(k, e) + raw_product(w[i][0], rho) +
+                                    raw_product(w[i][1], kappa));
     };
     const fx::Wide<57> z3 = fx::Wide<57>::from_raw(std::int64_t{d3 * 512} * inv_t +
                                                    std::int64_t{k_[2].raw()} * (prev_e3_.raw() * 32) +
-                                                   (w[2][1] * kappa).raw());
+                                                   raw_product(w[2][1], kappa));
     return {fx::narrow<PeRate>(row(d1, k_[0], prev_e1_, 0), sat), fx::narrow<PeRate>(row(d2, k_[1], prev_e2_, 1), sat),
             fx::narrow<PeRate>(z3, sat)};
   }
@@ -335,7 +343,7 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
     std::array<PeRate, 3> eps{};
     if (theta_below_2_) {
       // |z_f·2^29| < 2^60 and each W_f·θ̂ < 2^31·2^30 (θ̂ < 2): |sum| < 2^60 + 2^62, no overflow checks.
-      const auto p = [](PeRate a, PeParam b) { return (a * b).raw(); };
+      const auto p = [](PeRate a, PeParam b) { return raw_product(a, b); };
       const auto zf = [this](std::size_t i) { return std::int64_t{z_f_[i].raw()} * (std::int64_t{1} << 29); };
       for (std::size_t i = 0; i < 2; ++i) {
         eps[i] = fx::narrow<PeRate>(
@@ -358,7 +366,7 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
     if (bounded) {
       // Every factor |raw| ≤ 2^29, so each product ≤ 2^58: m² ≤ 2^62 (v_n²) + 5·2^58 and |g_j| ≤ 3·2^58,
       // both below 2^63, so the sums are formed without overflow checks (same values).
-      const auto p = [](PeRate a, PeRate b) { return (a * b).raw(); };
+      const auto p = [](PeRate a, PeRate b) { return raw_product(a, b); };
       m2 = fx::Wide<56>::from_raw(v_n_squared_.raw() + p(ws[0][0], ws[0][0]) + p(ws[0][1], ws[0][1]) +
                                   p(ws[1][0], ws[1][0]) + p(ws[1][1], ws[1][1]) + p(ws[2][1], ws[2][1]));
       g[0] = fx::Wide<56>::from_raw(p(ws[0][0], eps[0]) + p(ws[1][0], eps[1]));
