@@ -108,13 +108,22 @@ P inverse_q27(P x, Saturation& sat) {
   return P::from_raw(static_cast<std::int32_t>(q));
 }
 
+// raw(a)·raw(b) as one SMULL/SMLAL: fx's operator* hides its operands from GCC (against a full int64
+// multiply of a value just narrowed), at a register copy per reused operand; none is needed here
+// (checked on the M4 code: every product below is a 32×32 multiply).
+template <class A, class B>
+std::int64_t raw_product(A a, B b) {
+  return std::int64_t{a.raw()} * b.raw();
+}
+
 // 1/θ by one Newton step y ← y + y·δ, δ = 1 − θ·y, from last tick's y: the error becomes δ² plus
 // the roundings (δ truncated to Q32: < 0.5 lsb; y·δ rounded: 0.5 lsb), within 1.5 lsb of Q30 for
 // |δ| < 2^-16, and θ̂ moves far less than that per tick. False (y unchanged) otherwise, or when
 // the result would leave the format: the caller then takes the full reciprocal (which saturates).
 bool refine_inverse(PeParam theta, PeInvParam& y) {
-  const std::int64_t e = (std::int64_t{1} << 59) - (theta * y).raw();  // δ at Q59
-  if (static_cast<std::uint64_t>(e + (std::int64_t{1} << 43)) >= (std::uint64_t{1} << 44)) return false;
+  const std::int64_t e = (std::int64_t{1} << 59) - raw_product(theta, y);  // δ at Q59
+  const auto e_hi = static_cast<std::uint32_t>(static_cast<std::uint64_t>(e) >> 32);
+  if (e_hi + (std::uint32_t{1} << 11) >= (std::uint32_t{1} << 12)) return false;  // |e| ≥ 2^43: |δ| ≥ 2^-16
   const auto e32 = static_cast<std::int32_t>(e >> 27);  // δ at Q32, |δ| ≤ 2^16 lsb
   const auto c = static_cast<std::int32_t>((std::int64_t{y.raw()} * e32 + (std::int64_t{1} << 31)) >> 32);  // y·δ, Q30
   std::int32_t out = 0;
@@ -135,14 +144,6 @@ PeRate filtered(PeRate a, PeRate b, FilterGain alpha, FilterGain one_minus_alpha
 template <class T>
 std::uint32_t magnitude(T x) {
   return static_cast<std::uint32_t>(x.raw() ^ (x.raw() >> 31));
-}
-
-// raw(a)·raw(b) as one SMULL/SMLAL: fx's operator* hides its operands from GCC (against a full int64
-// multiply of a value just narrowed), at a register copy per reused operand; none is needed here
-// (checked on the M4 code: every product below is a 32×32 multiply).
-template <class A, class B>
-std::int64_t raw_product(A a, B b) {
-  return std::int64_t{a.raw()} * b.raw();
 }
 
 // a + b without the int64 overflow check, for sums whose bound (stated where they are formed) is
