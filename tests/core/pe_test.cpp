@@ -117,8 +117,8 @@ TEST(PeIdentifier, MatchesDoubleReferenceTickByTick) {
 
 // A platform speed of about 4.5 m/s (beyond what the wheel-rate formats allow the whole controller,
 // hence the identifier alone with hand-made tick values): W_f(1, 1) = −v·cos e6/ρ̂ is beyond ±2,
-// so m², g and z take their overflow-checked sums (the unchecked ones need every factor within
-// ±2), x̂_E = 2.1 m does the same for the lever arms (theirs need |x̂_E|, |ŷ_E| ≤ 2 m), and the
+// so m² and g take their overflow-checked sums (the unchecked ones need every factor within
+// ±2; z's checked sums are the next test's), x̂_E = 2.1 m does the same for the lever arms (theirs need |x̂_E|, |ŷ_E| ≤ 2 m), and the
 // identifier still follows the double reference without saturating.
 TEST(PeIdentifier, LargeRegressorTakesCheckedSumsAndMatchesReference) {
   const Config cfg = paper_config(WheelLaw::pe);
