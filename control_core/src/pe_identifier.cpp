@@ -20,20 +20,41 @@ struct Normalised {
 };
 
 Normalised normalise(fx::Wide<56> w) {
-  const std::int64_t raw = w.raw();
-  const int bits = 64 - __builtin_clzll(static_cast<unsigned long long>(raw));
-  int shift = bits - 31;
-  std::int64_t m = 0;
-  if (shift > 0) {
-    m = (raw + (std::int64_t{1} << (shift - 1))) >> shift;
-    if (m == (std::int64_t{1} << 31)) {  // rounding carried into bit 31
-      m >>= 1;
-      ++shift;
-    }
+  // t = the top 32 bits of raw (bit 31 set), raw ∈ [t, t + 1)·2^(32 − z): shift = 33 − z, and
+  // round(raw·2^-shift) = (t + 1) >> 1 (for z > 32, t is raw shifted left and even: exact).
+  const auto u = static_cast<std::uint64_t>(w.raw());  // > 0: m² ≥ v_n² > 0
+  const auto hi = static_cast<std::uint32_t>(u >> 32), lo = static_cast<std::uint32_t>(u);
+  int z = 0;
+  std::uint32_t t = 0;
+  if (hi != 0u) {
+    z = __builtin_clz(hi);
+    t = (hi << z) | ((lo >> 1) >> (31 - z));  // lo >> (32 − z), also for z = 0
   } else {
-    m = raw << -shift;
+    z = 32 + __builtin_clz(lo);
+    t = lo << (z - 32);
+  }
+  std::uint32_t m = (t >> 1) + (t & 1u);
+  int shift = 33 - z;
+  if (m == (std::uint32_t{1} << 31)) {  // rounding carried into bit 31
+    m >>= 1;
+    ++shift;
   }
   return {Mantissa::from_raw(static_cast<std::int32_t>(m)), shift};
+}
+
+// round(raw(g)·2^-shift) as NormalisedGradient (the caller reads it as g/2^shift at Q24) for
+// shift in [2, 32], in 32-bit steps: t = floor(raw·2^-(shift−1)) from the two words, and when t fits
+// an int32, round(t/2) = (t >> 1) + (t & 1) does too. False when t does not fit (the caller then
+// takes shifted() and narrow, which round the same way and saturate).
+bool shifted_small(fx::Wide<56> g, int shift, NormalisedGradient& out) {
+  const auto u = static_cast<std::uint64_t>(g.raw());
+  const auto lo = static_cast<std::uint32_t>(u);
+  const auto hi = static_cast<std::int32_t>(static_cast<std::uint32_t>(u >> 32));
+  const int s = shift - 1;  // 1..31
+  const auto t = static_cast<std::int32_t>((lo >> s) | (static_cast<std::uint32_t>(hi) << (32 - s)));
+  if ((hi >> s) != (t >> 31)) return false;
+  out = NormalisedGradient::from_raw((t >> 1) + (t & 1));
+  return true;
 }
 
 // raw(w)·2^-shift rounded, as Wide<30> (the caller reads it as value·2^-30).
@@ -87,6 +108,30 @@ P inverse_q27(P x, Saturation& sat) {
   return P::from_raw(static_cast<std::int32_t>(q));
 }
 
+// raw(a)·raw(b) as one SMULL/SMLAL: fx's operator* hides its operands from GCC (against a full int64
+// multiply of a value just narrowed), at a register copy per reused operand; none is needed here
+// (checked on the M4 code: every product below is a 32×32 multiply).
+template <class A, class B>
+std::int64_t raw_product(A a, B b) {
+  return std::int64_t{a.raw()} * b.raw();
+}
+
+// 1/θ by one Newton step y ← y + y·δ, δ = 1 − θ·y, from last tick's y: the error becomes δ² plus
+// the roundings (δ truncated to Q32: < 0.5 lsb; y·δ rounded: 0.5 lsb), within 1.5 lsb of Q30 for
+// |δ| < 2^-16, and θ̂ moves far less than that per tick. False (y unchanged) otherwise, or when
+// the result would leave the format: the caller then takes the full reciprocal (which saturates).
+bool refine_inverse(PeParam theta, PeInvParam& y) {
+  const std::int64_t e = (std::int64_t{1} << 59) - raw_product(theta, y);  // δ at Q59
+  const auto e_hi = static_cast<std::uint32_t>(static_cast<std::uint64_t>(e) >> 32);
+  if (e_hi + (std::uint32_t{1} << 11) >= (std::uint32_t{1} << 12)) return false;  // |e| ≥ 2^43: |δ| ≥ 2^-16
+  const auto e32 = static_cast<std::int32_t>(e >> 27);  // δ at Q32, |δ| ≤ 2^16 lsb
+  const auto c = static_cast<std::int32_t>((std::int64_t{y.raw()} * e32 + (std::int64_t{1} << 31)) >> 32);  // y·δ, Q30
+  std::int32_t out = 0;
+  if (__builtin_add_overflow(y.raw(), c, &out)) return false;
+  y = PeInvParam::from_raw(out);
+  return true;
+}
+
 // One filter step a ← (1−α)·a + α·b, rounded once (half up, as narrow). With α ≥ 0 and
 // (1−α) + α = 2^31 exactly (configure) the result lies between a and b: it cannot leave the
 // format, so the sum is formed and rounded in plain int64 (|sum| ≤ 2^62), no saturation path.
@@ -107,6 +152,14 @@ std::uint32_t magnitude(T x) {
 template <int F>
 fx::Wide<F> plus_bounded(fx::Wide<F> a, fx::Wide<F> b) {
   return fx::Wide<F>::from_raw(a.raw() + b.raw(), a.overflow() || b.overflow());
+}
+
+// −x at Q28: exact (x·4) for raw(x) in (−2^29, 2^29], where −x·4 fits an int32; otherwise narrow.
+PeRate negated_rate(Rate x, Saturation& sat) {
+  if ((std::uint32_t{1} << 29) - static_cast<std::uint32_t>(x.raw()) < (std::uint32_t{1} << 30)) {
+    return PeRate::from_raw(-x.raw() * 4);
+  }
+  return fx::narrow<PeRate>(-x.wide(), sat);
 }
 
 // True when every entry of W_f·S (its zero (3, 1) aside) and of S·ε lies in [−2, 2), i.e. |raw| ≤ 2^29:
@@ -149,7 +202,7 @@ Regressor pe_regressor(const Inputs& in, const Configuration& conf, const JointT
   if (((magnitude(conf.x_hat) | magnitude(conf.y_hat)) >> 30) == 0) {
     // |x̂|, |ŷ| ≤ 2^30 lsb (2 m): each product with a Trig ≤ 2^61, e1,2 at Q59 ≤ 2^57, so
     // |sum| ≤ 2^57 + 2^62 < 2^63: the same sums without overflow checks.
-    const auto p = [](Length a, Trig b) { return (a * b).raw(); };
+    const auto p = [](Length a, Trig b) { return raw_product(a, b); };
     arm1 = fx::narrow<Length>(fx::Wide<59>::from_raw(up<59>(in.e2).raw() + p(conf.y_hat, c) - p(conf.x_hat, s)), sat);
     arm2 = fx::narrow<Length>(fx::Wide<59>::from_raw(-up<59>(in.e1).raw() - p(conf.y_hat, s) - p(conf.x_hat, c)), sat);
   } else {
@@ -159,7 +212,7 @@ Regressor pe_regressor(const Inputs& in, const Configuration& conf, const JointT
   Regressor w;
   w[0] = {fx::narrow<PeRate>(-(sv * c), sat), fx::narrow<PeRate>(sw * arm1, sat)};
   w[1] = {fx::narrow<PeRate>(sv * s, sat), fx::narrow<PeRate>(sw * arm2, sat)};
-  w[2] = {PeRate::zero(), fx::narrow<PeRate>(-sw.wide(), sat)};
+  w[2] = {PeRate::zero(), negated_rate(sw, sat)};
   return w;
 }
 
@@ -172,6 +225,7 @@ void PeIdentifier::configure(const Config& cfg, Saturation& sat) {
   v_n_squared_ = cfg.pe.v_n * cfg.pe.v_n;  // Q56, exact
   lo_ = fx::reciprocal<PeParam>(cfg.pe.hi, sat);
   hi_ = fx::reciprocal<PeParam>(cfg.pe.lo, sat);
+  theta_below_2_ = hi_ < PeParam::from(2.0);  // θ̂ ∈ [1/hi, 1/lo] = [lo_, hi_] (reset: 1 < hi_)
   k_ = {cfg.k14[0], cfg.k14[1], cfg.k14[2]};
   initial_ = {cfg.initial.a1, cfg.initial.a2};
   reset();
@@ -192,41 +246,47 @@ void PeIdentifier::reset() {
 
 std::array<PeRate, 3> PeIdentifier::measured_regression(const Inputs& in, Saturation& sat) const {
   // z = Δe/T − n_{k−1} + W_{k−1}·θ̂_{k−1}, with n = −K·e.
-  const SeamError d1 = fx::narrow<SeamError>(in.e1 - prev_e1_, sat);
-  const SeamError d2 = fx::narrow<SeamError>(in.e2 - prev_e2_, sat);
-  const Angle d3 = fx::wrap_angle(in.e3 - prev_e3_);
   // W's entry (3, 1) is zero by construction (pe_regressor): row 3 has the κ column only.
   // Rows 1, 2 at Q57 (±64 m/s): SeamError·InvPeriod is Q53, Gain·SeamError Q57.
   // Row 3 at Q57 (±64 rad/s): Angle·InvPeriod is Q48, Gain·Angle Q52.
   const auto& w = prev_W_;
   const PeParam rho = prev_theta_.rho, kappa = prev_theta_.kappa;
+  std::int32_t d1 = 0, d2 = 0, d3 = 0;
+  const bool wrapped = __builtin_sub_overflow(in.e1.raw(), prev_e1_.raw(), &d1) |
+                       __builtin_sub_overflow(in.e2.raw(), prev_e2_.raw(), &d2) |
+                       __builtin_sub_overflow(in.e3.raw(), prev_e3_.raw(), &d3);
   // |x| ≤ 2^b exactly when (x ^ (x >> 31)) < 2^b (it is x for x ≥ 0 and −x − 1 below).
-  const auto mag = [](auto x) { return static_cast<std::uint32_t>(x.raw() ^ (x.raw() >> 31)); };
-  const bool small = (((mag(d1) | mag(d2)) >> 27) |
-                      ((mag(prev_e1_) | mag(prev_e2_) | mag(w[0][0]) | mag(w[0][1]) | mag(w[1][0]) | mag(w[1][1]) |
-                        mag(w[2][1])) >> 29) |
-                      (mag(d3) >> 20) | (mag(prev_e3_) >> 26)) == 0;
+  const auto mag = [](std::int32_t x) { return static_cast<std::uint32_t>(x ^ (x >> 31)); };
+  const bool small = !wrapped && theta_below_2_ &&
+                     (((mag(d1) | mag(d2)) >> 27) | ((mag(prev_e1_.raw()) | mag(prev_e2_.raw())) >> 29) |
+                      (mag(d3) >> 20) | (mag(prev_e3_.raw()) >> 26)) == 0;
   if (small) {
-    // Bounds on the raw sums (0 < k < 2^31, 0 < 1/T ≤ 2^30 lsb by validation, 0 < θ̂ < 2^31 lsb by the
-    // projection), with |Δe1,2| ≤ 2^27 (1/64 m), |e1,2| ≤ 2^29 (1/16 m), |W| ≤ 2^29 (2), |Δe3| ≤ 2^20
-    // (2^-8 rad), |e3| ≤ 2^26 (1/4 rad) lsb: rows 1, 2 below 2^61 + 2^60 + 2·2^60, row 3 below
-    // 2^59 + 2^62 + 2^60, all below 2^63: the same sums without overflow checks.
-    const auto row = [&](SeamError d, Gain k, SeamError e, std::size_t i) {
-      return fx::Wide<57>::from_raw((d * inv_period_).raw() * 16 + (k * e).raw() + (w[i][0] * rho).raw() +
-                                    (w[i][1] * kappa).raw());
+    // Bounds on the raw sums (0 < k < 2^31, 0 < 1/T ≤ 2^30 lsb by validation, 0 < θ̂ < 2^30 lsb by
+    // theta_below_2_, |W| < 2^31), with |Δe1,2| ≤ 2^27 (1/64 m), |e1,2| ≤ 2^29 (1/16 m), |Δe3| ≤ 2^20
+    // (2^-8 rad, so Δe3 needs no wrap), |e3| ≤ 2^26 (1/4 rad) lsb, Δe·16, Δe3·512 and e3·32 fit an
+    // int32: rows 1, 2 below 2^61 + 2^60 + 2·2^61, row 3 below 2^59 + 2^62 + 2^61, all below 2^63:
+    // the same sums without overflow checks.
+    const std::int64_t inv_t = inv_period_.raw();
+    const auto row = [&](std::int32_t d, Gain k, SeamError e, std::size_t i) {
+      return fx::Wide<57>::from_raw(std::int64_t{d * 16} * inv_t + raw_product(k, e) + raw_product(w[i][0], rho) +
+                                    raw_product(w[i][1], kappa));
     };
-    const fx::Wide<57> z3 = fx::Wide<57>::from_raw((d3 * inv_period_).raw() * 512 + (k_[2] * prev_e3_).raw() * 32 +
-                                                   (w[2][1] * kappa).raw());
+    const fx::Wide<57> z3 = fx::Wide<57>::from_raw(std::int64_t{d3 * 512} * inv_t +
+                                                   std::int64_t{k_[2].raw()} * (prev_e3_.raw() * 32) +
+                                                   raw_product(w[2][1], kappa));
     return {fx::narrow<PeRate>(row(d1, k_[0], prev_e1_, 0), sat), fx::narrow<PeRate>(row(d2, k_[1], prev_e2_, 1), sat),
             fx::narrow<PeRate>(z3, sat)};
   }
+  const SeamError de1 = fx::narrow<SeamError>(in.e1 - prev_e1_, sat);
+  const SeamError de2 = fx::narrow<SeamError>(in.e2 - prev_e2_, sat);
+  const Angle de3 = fx::wrap_angle(in.e3 - prev_e3_);
   const auto model = [&](std::size_t i) {
     // Q57; two products below 2^62 each (θ̂ > 0, plus_bounded): |sum| < 2^63.
     return plus_bounded(w[i][0] * rho, w[i][1] * kappa);
   };
-  const fx::Wide<57> z1 = up<57>(d1 * inv_period_) + k_[0] * prev_e1_ + model(0);
-  const fx::Wide<57> z2 = up<57>(d2 * inv_period_) + k_[1] * prev_e2_ + model(1);
-  const fx::Wide<57> z3 = up<57>(d3 * inv_period_) + up<57>(k_[2] * prev_e3_) + w[2][1] * kappa;
+  const fx::Wide<57> z1 = up<57>(de1 * inv_period_) + k_[0] * prev_e1_ + model(0);
+  const fx::Wide<57> z2 = up<57>(de2 * inv_period_) + k_[1] * prev_e2_ + model(1);
+  const fx::Wide<57> z3 = up<57>(de3 * inv_period_) + up<57>(k_[2] * prev_e3_) + w[2][1] * kappa;
   return {fx::narrow<PeRate>(z1, sat), fx::narrow<PeRate>(z2, sat), fx::narrow<PeRate>(z3, sat)};
 }
 
@@ -243,13 +303,20 @@ bool PeIdentifier::project(PeParam& p) const {
 }
 
 void PeIdentifier::set_estimates(Saturation& sat) {
-  // 1/ρ̂ and 1/κ̂ from one reciprocal: 1/(ρ̂κ̂) times κ̂ and ρ̂. With θ̂ in [1/hi, 1/lo] and
-  // 1/4 < lo < 1 < hi < 4 (validation), ρ̂κ̂ < 16 and 1/(ρ̂κ̂) < 16: both fit Q27 (±16).
-  using Product = fx::Fixed<27, u::One>;  // ±16, 7.5e-9
-  const Product p = fx::narrow<Product>(theta_.rho * theta_.kappa, sat);
-  const Product inv_p = inverse_q27(p, sat);
-  inv_rho_ = fx::narrow<PeInvParam>(theta_.kappa * inv_p, sat);
-  inv_kappa_ = fx::narrow<PeInvParam>(theta_.rho * inv_p, sat);
+  // Usually one Newton step each from last tick's 1/ρ̂, 1/κ̂ (refine_inverse); otherwise both
+  // from one reciprocal: 1/(ρ̂κ̂) times κ̂ and ρ̂. With θ̂ in [1/hi, 1/lo] and 1/4 < lo < 1 < hi < 4
+  // (validation), ρ̂κ̂ < 16 and 1/(ρ̂κ̂) < 16: both fit Q27 (±16).
+  if (!(refine_inverse(theta_.rho, inv_rho_) && refine_inverse(theta_.kappa, inv_kappa_))) {
+    using Product = fx::Fixed<27, u::One>;  // ±16, 7.5e-9
+    const Product p = fx::narrow<Product>(theta_.rho * theta_.kappa, sat);
+    const Product inv_p = inverse_q27(p, sat);
+    inv_rho_ = fx::narrow<PeInvParam>(theta_.kappa * inv_p, sat);
+    inv_kappa_ = fx::narrow<PeInvParam>(theta_.rho * inv_p, sat);
+  }
+  set_wheel(sat);
+}
+
+void PeIdentifier::set_wheel(Saturation& sat) {
   wheel_.a1 = fx::narrow<InvLength>(initial_.a1 * inv_rho_, sat);
   wheel_.a2 = fx::narrow<Ratio>(initial_.a2 * inv_kappa_, sat);
 }
@@ -267,30 +334,40 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
       W_f_ = prev_W_;
       filter_started_ = true;
     } else {
-      for (std::size_t i = 0; i < 3; ++i) {
-        z_f_[i] = filtered(z_f_[i], z[i], alpha_, one_minus_alpha_);
-        for (std::size_t j = 0; j < 2; ++j) {
-          if (i == 2 && j == 0) continue;  // W(3, 1) = 0, so W_f(3, 1) stays 0
-          W_f_[i][j] = filtered(W_f_[i][j], prev_W_[i][j], alpha_, one_minus_alpha_);
-        }
-      }
+      const auto f = [this](PeRate a, PeRate b) { return filtered(a, b, alpha_, one_minus_alpha_); };
+      z_f_ = {f(z_f_[0], z[0]), f(z_f_[1], z[1]), f(z_f_[2], z[2])};
+      W_f_[0] = {f(W_f_[0][0], prev_W_[0][0]), f(W_f_[0][1], prev_W_[0][1])};
+      W_f_[1] = {f(W_f_[1][0], prev_W_[1][0]), f(W_f_[1][1], prev_W_[1][1])};
+      W_f_[2][1] = f(W_f_[2][1], prev_W_[2][1]);  // W(3, 1) = 0, so W_f(3, 1) stays 0
     }
     // ε = z_f − W_f·θ̂_k; S = diag(1, 1, D̂²) is applied by scaling row 3 with D̂ (Q57, ±64).
     std::array<PeRate, 3> eps{};
-    for (std::size_t i = 0; i < 2; ++i) {
-      eps[i] = fx::narrow<PeRate>(up<57>(z_f_[i]) - W_f_[i][0] * theta_now.rho - W_f_[i][1] * theta_now.kappa, sat);
+    if (theta_below_2_) {
+      // |z_f·2^29| < 2^60 and each W_f·θ̂ < 2^31·2^30 (θ̂ < 2): |sum| < 2^60 + 2^62, no overflow checks.
+      const auto p = [](PeRate a, PeParam b) { return raw_product(a, b); };
+      const auto zf = [this](std::size_t i) { return std::int64_t{z_f_[i].raw()} * (std::int64_t{1} << 29); };
+      for (std::size_t i = 0; i < 2; ++i) {
+        eps[i] = fx::narrow<PeRate>(
+            fx::Wide<57>::from_raw(zf(i) - p(W_f_[i][0], theta_now.rho) - p(W_f_[i][1], theta_now.kappa)), sat);
+      }
+      eps[2] = fx::narrow<PeRate>(fx::Wide<57>::from_raw(zf(2) - p(W_f_[2][1], theta_now.kappa)), sat);
+    } else {
+      for (std::size_t i = 0; i < 2; ++i) {
+        eps[i] = fx::narrow<PeRate>(up<57>(z_f_[i]) - W_f_[i][0] * theta_now.rho - W_f_[i][1] * theta_now.kappa, sat);
+      }
+      eps[2] = fx::narrow<PeRate>(up<57>(z_f_[2]) - W_f_[2][1] * theta_now.kappa, sat);  // W_f(3, 1) = 0
     }
-    eps[2] = fx::narrow<PeRate>(up<57>(z_f_[2]) - W_f_[2][1] * theta_now.kappa, sat);  // W_f(3, 1) = 0
     Regressor ws = W_f_;
     ws[2][1] = fx::narrow<PeRate>(conf.D_hat * W_f_[2][1], sat);
     eps[2] = fx::narrow<PeRate>(conf.D_hat * eps[2], sat);
     // m² = v_n² + Σ S_ii·|row i of W_f|² and g = W_fᵀ·S·ε, both exact at Q56 (±128).
     fx::Wide<56> m2 = v_n_squared_;
     std::array<fx::Wide<56>, 2> g{};
-    if (all_below_2(ws, eps)) {
+    const bool bounded = all_below_2(ws, eps);
+    if (bounded) {
       // Every factor |raw| ≤ 2^29, so each product ≤ 2^58: m² ≤ 2^62 (v_n²) + 5·2^58 and |g_j| ≤ 3·2^58,
       // both below 2^63, so the sums are formed without overflow checks (same values).
-      const auto p = [](PeRate a, PeRate b) { return (a * b).raw(); };
+      const auto p = [](PeRate a, PeRate b) { return raw_product(a, b); };
       m2 = fx::Wide<56>::from_raw(v_n_squared_.raw() + p(ws[0][0], ws[0][0]) + p(ws[0][1], ws[0][1]) +
                                   p(ws[1][0], ws[1][0]) + p(ws[1][1], ws[1][1]) + p(ws[2][1], ws[2][1]));
       g[0] = fx::Wide<56>::from_raw(p(ws[0][0], eps[0]) + p(ws[1][0], eps[1]));
@@ -309,15 +386,21 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
     const Normalised n = normalise(m2);
     const Mantissa inv_mantissa = inverse_mantissa(n.mantissa);
     const StepGain gain = fx::narrow<StepGain>(step_gain_ * inv_mantissa, sat);
+    // g_j·2^-shift read at Q30 and then rounded to Q24, done as one shift by shift + 6 (one rounding).
+    const int gshift = n.shift + 6;
+    const bool word_shift = gshift >= 2 && gshift <= 32;
     std::array<PeParam, 2> next{};
     for (std::size_t j = 0; j < 2; ++j) {
-      // g_j·2^-shift read at Q30 and then rounded to Q24, done as one shift by shift + 6 (one rounding).
-      const fx::Wide<30> scaled = shifted(g[j], n.shift + 6, sat);
-      const NormalisedGradient ratio = fx::narrow<NormalisedGradient>(fx::Wide<24>::from_raw(scaled.raw()), sat);
-      theta_acc_[j] = theta_acc_[j] + ratio * gain;  // Q55 (±256)
+      NormalisedGradient ratio{};
+      if (!(word_shift && shifted_small(g[j], gshift, ratio))) {
+        ratio = fx::narrow<NormalisedGradient>(fx::Wide<24>::from_raw(shifted(g[j], gshift, sat).raw()), sat);
+      }
+      // Q55 (±256): |θ̂ accumulator| < 2^57 (it rounds to a θ̂ in [lo_, hi_] ⊂ (1/4, 4), or is reset to
+      // one) and |ratio·gain| ≤ 2^62, so the sum stays below 2^63 without a check.
+      theta_acc_[j] = fx::Wide<55>::from_raw(theta_acc_[j].raw() + (ratio * gain).raw());
       next[j] = fx::narrow<PeParam>(theta_acc_[j], sat);
       if (project(next[j])) {
-        theta_acc_[j] = up<55>(next[j]);
+        theta_acc_[j] = fx::Wide<55>::from_raw(std::int64_t{next[j].raw()} * (std::int64_t{1} << 26));  // exact
         r.projected = true;
       }
     }

@@ -49,6 +49,7 @@ class PeIdentifier {
   PeParam lo_{}, hi_{};          // bounds of ρ̂, κ̂: 1/hi, 1/lo
   std::array<Gain, 3> k_{};      // K = diag(k1, k2, k3)
   WheelParams initial_{};        // a1(0), a2(0)
+  bool theta_below_2_ = false;   // hi_ < 2: every θ̂ component below 2 (raw < 2^30), for the bounded sums
 
   // State.
   PeParams theta_{};
@@ -70,6 +71,7 @@ class PeIdentifier {
   [[nodiscard]] std::array<PeRate, 3> measured_regression(const Inputs& in, Saturation& sat) const;
   [[nodiscard]] bool project(PeParam& p) const;
   void set_estimates(Saturation& sat);
+  void set_wheel(Saturation& sat);  // â1, â2 from 1/ρ̂, 1/κ̂
 };
 
 }  // namespace wmm::core
