@@ -2,8 +2,9 @@
 """Generates control_core/src/fixed_math_tables.cpp: the knot tables of wmm/fixed/math.hpp.
 
 Exact rationals (60-digit pi) for the constants, doubles for the table entries (their error,
-~1e-16, is far below the 2^-31 lsb). Usage: tools/gen_fixed_tables.py > control_core/src/fixed_math_tables.cpp
+~1e-16, is far below the 2^-31 lsb), except the sincos knots: Q62, from 60-digit decimals. Usage: tools/gen_fixed_tables.py > control_core/src/fixed_math_tables.cpp
 """
+import decimal
 import math
 from fractions import Fraction
 
@@ -24,9 +25,33 @@ def table(name, ctype, values, per_line=6):
     return "\n".join(lines)
 
 
+def sin_cos(x):
+    """sin and cos of a Fraction x in [0, 2pi) as Fractions, to ~1e-60 (Taylor series, 70 digits)."""
+    with decimal.localcontext() as ctx:
+        ctx.prec = 70
+        xd = decimal.Decimal(x.numerator) / decimal.Decimal(x.denominator)
+        sums = [decimal.Decimal(0), decimal.Decimal(0)]  # cos, sin
+        term = decimal.Decimal(1)                         # x^n / n!
+        for n in range(120):
+            sums[n % 2] += -term if n % 4 >= 2 else term
+            term = term * xd / (n + 1)
+        return Fraction(sums[1]), Fraction(sums[0])
+
+
+def sincos_knots():
+    """The 512 knots of sincos at the centres (k + 1/2)/512 turn: the Q62 values of sin and cos
+    (plus 2^31, the rounding of the kernel's final >> 32) and their multipliers, rounded."""
+    rows = []
+    for k in range(512):
+        s, c = sin_cos(2 * PI * (2 * k + 1) / 1024)
+        rows.append("{" + ", ".join(str(v) for v in (
+            rnd(s * 2**62) + 2**31, rnd(c * 2**62) + 2**31,    # Q62 + rounding of the >> 32
+            rnd(2 * PI * c * 2**23), rnd(-2 * PI * s * 2**23),  # of sin d/(2pi) (Q39), Q23
+            rnd(-2 * PI**2 * s * 2**16), rnd(-2 * PI**2 * c * 2**16))) + "},")  # of rho^2 (Q46), Q16
+    return "const SinCosKnot kSinCosKnots[512] = {\n" + "\n".join("    " + r for r in rows) + "\n};"
+
+
 def main():
-    sin_q31 = [rnd(math.sin(j * math.pi / 512) * 2**31) for j in range(257)]
-    sin_q31[256] = 2**31
     atan_q31, c1, c2, c3 = [], [], [], []
     for k in range(257):
         t = k / 256
@@ -44,8 +69,9 @@ def main():
     print("namespace wmm::fx::detail {\n")
     print("// C arrays, declared so in wmm/fixed/math.hpp.")
     print("// NOLINTBEGIN(cppcoreguidelines-avoid-c-arrays)\n")
-    print("// sin(j·π/512), j = 0..256 (a quarter turn), Q31.")
-    print(table("kSinQ31", "std::uint32_t", sin_q31))
+    print("// Knot centres a = (k + 1/2)·2π/512, k = 0..511: sin a, cos a (Q62, + 2^31); 2π·cos a,")
+    print("// −2π·sin a (Q23); −2π²·sin a, −2π²·cos a (Q16).")
+    print(sincos_knots())
     print("\n// atan(k/256), k = 0..256, Q31; Taylor coefficients f', f''/2, f'''/6 at k/256, Q30.")
     print(table("kAtanQ31", "std::int32_t", atan_q31))
     print(table("kAtanD1Q30", "std::int32_t", c1))

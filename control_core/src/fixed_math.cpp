@@ -7,10 +7,8 @@ namespace wmm::fx::detail {
 
 namespace {
 
-constexpr std::int64_t kPiQ29 = 1686629713;    // π·2^29
 constexpr std::int64_t kPiQ31 = 6746518852;    // π·2^31
 constexpr std::int64_t kPi2Q31 = 3373259426;   // π/2·2^31
-constexpr std::uint32_t kThirdQ32 = 0x55555555u;  // 1/3, rounded down
 
 constexpr std::uint64_t mul_u32(std::uint32_t a, std::uint32_t b) {
   return std::uint64_t{a} * std::uint64_t{b};
@@ -20,51 +18,7 @@ constexpr std::uint32_t magnitude(std::int32_t v) {
   return v < 0 ? 0u - static_cast<std::uint32_t>(v) : static_cast<std::uint32_t>(v);
 }
 
-// Q62 → Q30, round to nearest (ties up).
-constexpr std::int32_t round_q62_to_q30(std::int64_t v) {
-  return static_cast<std::int32_t>((v + (std::int64_t{1} << 31)) >> 32);
-}
-
 }  // namespace
-
-SinCos sincos_turn(std::uint64_t turn) {
-  // Nearest of 1024 knots per turn; the remainder r is in [-2^29, 2^29) units of 2^-40 turn.
-  const std::uint64_t p40 = turn >> 24;
-  const std::uint64_t knot = (p40 + (std::uint64_t{1} << 29)) >> 30;  // 0..1024
-  const auto r = static_cast<std::int32_t>(static_cast<std::int64_t>(p40) -
-                                           static_cast<std::int64_t>(knot << 30));
-  // d = r·2π·2^-40 rad, Q39: |d| <= π/1024 < 2^31 in Q39.
-  const auto d = static_cast<std::int32_t>((std::int64_t{r} * kPiQ29 + (std::int64_t{1} << 28)) >> 29);
-  const bool d_negative = d < 0;
-  const std::uint32_t ad = magnitude(d);
-  const auto half_d2 = static_cast<std::uint32_t>(mul_u32(ad, ad) >> 32);     // d²/2, Q47
-  const auto half_d3 = static_cast<std::uint32_t>(mul_u32(ad, half_d2) >> 32);  // d³/2, Q54
-  const auto sixth_d3 = static_cast<std::uint32_t>(mul_u32(half_d3, kThirdQ32) >> 32);
-  const std::uint32_t sin_d = ad - ((sixth_d3 + (1u << 14)) >> 15);  // |d| - |d|³/6, Q39
-  // The d⁴/24 term of cos d is below 4e-12 and dropped.
-
-  const auto k = static_cast<std::uint32_t>(knot) & 1023u;
-  const std::uint32_t j = k & 255u;
-  const std::uint32_t sa = kSinQ31[j];          // sin of the knot within its quadrant, Q31
-  const std::uint32_t ca = kSinQ31[256u - j];   // cos of the same
-  // Angle addition, Q62: sin(a+d) = sa(1 - d²/2) + ca·sin d, cos(a+d) = ca(1 - d²/2) - sa·sin d.
-  const auto base_s = static_cast<std::int64_t>((std::uint64_t{sa} << 31) - (mul_u32(sa, half_d2) >> 16));
-  const auto base_c = static_cast<std::int64_t>((std::uint64_t{ca} << 31) - (mul_u32(ca, half_d2) >> 16));
-  const auto turn_s = static_cast<std::int64_t>(mul_u32(ca, sin_d) >> 8);
-  const auto turn_c = static_cast<std::int64_t>(mul_u32(sa, sin_d) >> 8);
-  const std::int64_t s0 = d_negative ? base_s - turn_s : base_s + turn_s;
-  const std::int64_t c0 = d_negative ? base_c + turn_c : base_c - turn_c;
-
-  std::int64_t s = s0, c = c0;
-  switch (k >> 8) {
-    case 0: break;
-    case 1: s = c0; c = -s0; break;
-    case 2: s = -s0; c = -c0; break;
-    default: s = -c0; c = s0; break;
-  }
-  return {Fixed<30, unit::One>::from_raw(round_q62_to_q30(s)),
-          Fixed<30, unit::One>::from_raw(round_q62_to_q30(c))};
-}
 
 std::int32_t reciprocal_raw(std::int32_t a, int k, Saturation& sat) {
   if (a == 0) {
