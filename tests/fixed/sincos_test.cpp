@@ -77,6 +77,10 @@ TEST(SinCos, WideAngles) {
     const SinCos d = sincos(Wide<0>::from_raw(raw));
     ASSERT_EQ(c.sin, d.sin) << raw;
     ASSERT_EQ(c.cos, d.cos) << raw;
+    const SinCos e = sincos(Fixed<32, unit::Radian>::from_raw(raw));
+    const SinCos f = sincos(Wide<32>::from_raw(raw));
+    ASSERT_EQ(e.sin, f.sin) << raw;
+    ASSERT_EQ(e.cos, f.cos) << raw;
   }
   Worst ws, wc, ws_far, wc_far;  // |angle| below / above 4096 rad
   for (int i = 0; i < 1'000'000; ++i) {
@@ -93,6 +97,28 @@ TEST(SinCos, WideAngles) {
   wc.report_and_check("cos_wide_q28_below_4096rad", kLimit);
   ws_far.report_and_check("sin_wide_q28_any_int64", kLimit);  // 1/(2π) to 2^-64 limits it here
   wc_far.report_and_check("cos_wide_q28_any_int64", kLimit);
+}
+
+// Wide formats finer than any Fixed one: int32 raws take the two-product reduction (its
+// constant 2^(73-F)/(2π) shrinks to a few hundred at F = 62), int64 raws the 128-bit one.
+template <int F>
+void run_wide(const char* sin_name, const char* cos_name) {
+  Rng rng(0x51DE0000u + F);
+  Worst ws, wc;
+  for (int i = 0; i < 200'000; ++i) {
+    const std::int64_t raw = (i % 2 == 0) ? std::int64_t{rng.i32_any_scale()}
+                                          : static_cast<std::int64_t>(rng.next()) >> (rng.next() % 64);
+    const SinCos r = sincos(Wide<F>::from_raw(raw));
+    const long double angle = std::ldexp(static_cast<long double>(raw), -F);  // exact
+    ws.add(static_cast<double>(std::fabs(std::ldexp(static_cast<long double>(r.sin.raw()), -30) - std::sin(angle))), raw);
+    wc.add(static_cast<double>(std::fabs(std::ldexp(static_cast<long double>(r.cos.raw()), -30) - std::cos(angle))), raw);
+  }
+  ws.report_and_check(sin_name, kLimit);
+  wc.report_and_check(cos_name, kLimit);
+}
+TEST(SinCos, WideFineFormats) {
+  run_wide<40>("sin_wide_q40", "cos_wide_q40");
+  run_wide<62>("sin_wide_q62", "cos_wide_q62");
 }
 
 TEST(SinCos, ExactAtZeroAndSymmetric) {

@@ -59,6 +59,10 @@ constexpr Product128 mul_64x64(std::uint64_t a, std::uint64_t b) {
   return {p3 + (p1 >> 32) + (p2 >> 32) + (mid >> 32), (mid << 32) | static_cast<std::uint32_t>(p0)};
 }
 
+// High word of the exact product: one SMULL.
+constexpr std::int32_t mul_hi(std::int32_t a, std::int32_t b) {
+  return static_cast<std::int32_t>((std::int64_t{a} * std::int64_t{b}) >> 32);
+}
 inline constexpr std::int32_t kSixthTurnQ50 = 1724838;  // (2π)²/6·2^18: ρ² Q46 → (2π)²ρ²/6 Q32
 
 // sin and cos of (k + 1/2 + r·2^-32)/512 turn (k modulo 512; r a signed offset from the knot
@@ -69,23 +73,21 @@ inline SinCos sincos_knot(std::uint32_t k, std::uint32_t r_bits) {
   // ρ = d/(2π), the offset in turns, Q39: |ρ| <= 2^-10 (half a knot), so |d| <= π/512.
   const std::int32_t rho = static_cast<std::int32_t>(r_bits ^ 0x80000000u) >> 2;
   // 1 − cos d ≈ (2π)²ρ²/2 (d⁴/24 < 6e-11 dropped), sin d ≈ 2π(ρ − (2π)²ρ³/6) (d⁵/120 < 1e-13).
-  const auto v = static_cast<std::int32_t>((std::int64_t{rho} * rho) >> 32);        // ρ², Q46, < 2^26
-  const auto w = static_cast<std::int32_t>((std::int64_t{v} * kSixthTurnQ50) >> 32);  // Q32
-  const std::int32_t u = rho - static_cast<std::int32_t>((std::int64_t{rho} * w) >> 32);  // Q39
+  const std::int32_t v = mul_hi(rho, rho);                   // ρ², Q46, < 2^26
+  const std::int32_t w = mul_hi(v, kSixthTurnQ50);            // (2π)²ρ²/6, Q32
+  const std::int32_t u = rho - mul_hi(rho, w);               // Q39
   const SinCosKnot* n = &kSinCosKnots[k & 511u];
-  // The empty asm (no instruction) hides the pointer's origin, so that GCC loads the knot with
-  // base + offset pairs (LDRD) instead of a base + index load plus single-word loads.
+  // The empty asms (no instruction) hide the pointer's origin and the results' (high words of
+  // an int64): GCC would otherwise load the knot with a base + index load and single words,
+  // hoist the cos loads above the sin sum (spilling registers in a busy caller), and widen a
+  // caller's int64 product of the results to three MULs instead of one SMULL.
   __asm__("" : "+r"(n));
-  const std::int32_t cos_u = n->cos_u, msin_u = n->msin_u, msin_v = n->msin_v, mcos_v = n->mcos_v;
-  std::int64_t s = n->sin, c = n->cos;
-  s += std::int64_t{cos_u} * u;
-  s += std::int64_t{msin_v} * v;
-  c += std::int64_t{msin_u} * u;
-  c += std::int64_t{mcos_v} * v;
-  auto sin_raw = static_cast<std::int32_t>(s >> 32), cos_raw = static_cast<std::int32_t>(c >> 32);
-  // Hides that the results are high words: a caller's int64 product of them would otherwise be
-  // widened to a 64×32 multiply (three MULs) instead of one SMULL.
-  __asm__("" : "+r"(sin_raw), "+r"(cos_raw));
+  const std::int64_t s = n->sin + std::int64_t{n->cos_u} * std::int64_t{u} + std::int64_t{n->msin_v} * std::int64_t{v};
+  auto sin_raw = static_cast<std::int32_t>(s >> 32);
+  __asm__("" : "+r"(n), "+r"(sin_raw));
+  const std::int64_t c = n->cos + std::int64_t{n->msin_u} * std::int64_t{u} + std::int64_t{n->mcos_v} * std::int64_t{v};
+  auto cos_raw = static_cast<std::int32_t>(c >> 32);
+  __asm__("" : "+r"(cos_raw));
   return {Fixed<30, unit::One>::from_raw(sin_raw), Fixed<30, unit::One>::from_raw(cos_raw)};
 }
 // The same of an angle given as a fraction of a turn (2^64 = one turn).
@@ -196,8 +198,7 @@ constexpr std::uint64_t turn_units(std::int32_t raw) {
   constexpr std::uint64_t kK = inv2pi_units(F);
   constexpr auto kLo = static_cast<std::int32_t>(static_cast<std::uint32_t>(kK));
   constexpr auto kHi = static_cast<std::int32_t>((kK - static_cast<std::uint64_t>(std::int64_t{kLo})) >> 32);
-  const std::int64_t lo = (std::int64_t{raw} * kLo) >> 32;
-  return static_cast<std::uint64_t>(std::int64_t{raw} * kHi + lo);
+  return static_cast<std::uint64_t>(std::int64_t{raw} * std::int64_t{kHi} + mul_hi(raw, kLo));
 }
 }  // namespace detail
 
