@@ -36,12 +36,11 @@ WMM_TICK_INLINE fx::Wide<G> integrate(fx::Wide<G> acc, fx::Fixed<Fa, Ua> a, fx::
 WMM_TICK_INLINE LinkUpdate link_adaptation(const std::array<LinkAccumulator, 3>& acc, const Inputs& in, const JointTrig& trig,
                            const PlatformCommand& platform, const std::array<Rate, 3>& theta_dot,
                            const DerivedGains& gains, const Robustness& rob, Saturation& sat) {
-  // Ωi: platform turn rate plus the joint rates up to link i (sums of Rate words: exact).
-  const auto o1 = exact<26>(platform.omega_Pd) + exact<26>(theta_dot[0]);
-  const auto o2 = o1 + exact<26>(theta_dot[1]);
-  const auto o3 = o2 + exact<26>(theta_dot[2]);
-  const std::array<Rate, 3> omega = {fx::narrow<Rate>(o1.wide(), sat), fx::narrow<Rate>(o2.wide(), sat),
-                                     fx::narrow<Rate>(o3.wide(), sat)};
+  // Ωi: platform turn rate plus the joint rates up to link i.
+  // A saturating chain in 32 bits: each Ωi is the previous one plus θ̇i, saturated and counted.
+  const Rate o1 = fx::add(platform.omega_Pd, theta_dot[0], sat);
+  const Rate o2 = fx::add(o1, theta_dot[1], sat);
+  const std::array<Rate, 3> omega = {o1, o2, fx::add(o2, theta_dot[2], sat)};
   // e1·cos βi − e2·sin βi with β = (θ2+θ3, θ3, 0); Q63 holds |e|·|trig| sums below 1 m.
   const auto et = [](SeamError e, Trig t) { return exact<63, kAnyRaw, kTrigRaw>(e, t); };
   const std::array<SeamError, 3> seam = {

@@ -83,8 +83,9 @@ WMM_TICK_INLINE JointRates joint_rates(const JointTrig& trig, const std::array<L
   const fx::Wide<26> q1 = fx::quotient<26>(n1.wide(), L[0] * s2);             // θ̇1
   const fx::Wide<26> q12 = fx::quotient<26>(n2.wide(), L[1] * negated(s2));  // θ̇1 + θ̇2
   const Rate r1 = fx::narrow<Rate>(q1, sat);
-  // θ̇2 and θ̇3 from the rounded θ̇1: the three rates sum to φ̇ exactly (Ĵ row 3).
-  return {{r1, fx::narrow<Rate>(q12 - r1, sat), fx::narrow<Rate>(t.phi_dot.wide() - q12, sat)}, guarded};
+  const Rate r12 = fx::narrow<Rate>(q12, sat);
+  // θ̇2 and θ̇3 from the rounded θ̇1 and θ̇1 + θ̇2: the three rates sum to φ̇ exactly (Ĵ row 3).
+  return {{r1, fx::sub(r12, r1, sat), fx::sub(t.phi_dot, r12, sat)}, guarded};
 }
 
 }  // namespace wmm::core::tick

@@ -63,6 +63,23 @@ TEST(Exact, ValuesUpShiftExactly) {
   }
 }
 
+// fx::add and fx::sub: what narrow() of the exact Wide sum gives, and the same saturation count.
+TEST(SaturatingAddSub, EqualNarrowOfTheExactSum) {
+  using R = Fixed<26, unit::RadianPerSecond>;
+  Rng rng(0xADD5);
+  const std::int32_t edges[] = {INT32_MIN, INT32_MIN + 1, -1, 0, 1, INT32_MAX - 1, INT32_MAX};
+  for (int n = 0; n < 100'000; ++n) {
+    const bool random = n % 2 == 0;
+    const R a = R::from_raw(random ? rng.i32() : edges[rng.next() % 7]);
+    const R b = R::from_raw(random ? rng.i32() : edges[rng.next() % 7]);
+    Saturation s1, s2, s3, s4;
+    ASSERT_EQ(fx::add(a, b, s1), narrow<R>(a + b, s2)) << a.raw() << " + " << b.raw();
+    ASSERT_EQ(s1.count(), s2.count());
+    ASSERT_EQ(fx::sub(a, b, s3), narrow<R>(a - b, s4)) << a.raw() << " - " << b.raw();
+    ASSERT_EQ(s3.count(), s4.count());
+  }
+}
+
 TEST(Exact, SinCosStaysWithinTheTrigBound) {
   Rng rng(0x7216);
   std::int64_t worst = 0;
