@@ -46,7 +46,7 @@ WMM_TICK_INLINE JointTrig joint_trig(const std::array<Angle, 3>& theta) {
 }
 
 WMM_TICK_INLINE Configuration configuration_error(const JointTrig& trig, const std::array<Length, 3>& L, Saturation& sat) {
-  // Sums of Length·Trig products at Q59 (±16 m), exact, each rounded once; y − d at Q58.
+  // Sums of Length·Trig products at Q59 (±16 m), exact, each rounded once.
   const auto lt = [](Length l, Trig t) { return exact<59, kAnyRaw, kTrigRaw>(l, t); };
   const auto x = lt(L[0], trig.t1.cos) + lt(L[1], trig.t12.cos) + lt(L[2], trig.t123.cos);
   const auto y = lt(L[0], trig.t1.sin) + lt(L[1], trig.t12.sin) + lt(L[2], trig.t123.sin);
@@ -56,7 +56,7 @@ WMM_TICK_INLINE Configuration configuration_error(const JointTrig& trig, const s
   c.y_hat = fx::narrow<Length>(y.wide(), sat);
   c.D_hat = fx::narrow<Length>(d.wide(), sat);
   c.e4 = c.x_hat;
-  c.e5 = fx::narrow<Length>((y.coarser<1>() - d.coarser<1>()).wide(), sat);
+  c.e5 = fx::sub(c.y_hat, c.D_hat, sat);  // of the rounded values: within 1 lsb of the exact difference
   c.e6 = trig.e6_angle;
   return c;
 }
