@@ -116,19 +116,23 @@ std::int64_t raw_product(A a, B b) {
   return std::int64_t{a.raw()} * b.raw();
 }
 
-// 1/θ by one Newton step y ← y + y·δ, δ = 1 − θ·y, from last tick's y: the error becomes δ² plus
-// the roundings (δ truncated to Q32: < 0.5 lsb; y·δ rounded: 0.5 lsb), within 1.5 lsb of Q30 for
-// |δ| < 2^-16, and θ̂ moves far less than that per tick. False (y unchanged) otherwise, or when
-// the result would leave the format: the caller then takes the full reciprocal (which saturates).
-bool refine_inverse(PeParam theta, PeInvParam& y) {
-  const std::int64_t e = (std::int64_t{1} << 59) - raw_product(theta, y);  // δ at Q59
+// 1/x by one Newton step y ← y + y·δ, δ = 1 − x·y, from last tick's y (Q30): the error becomes δ²
+// plus the roundings (δ truncated to Q32: < 0.5 lsb; y·δ rounded: 0.5 lsb), within 1.5 lsb of Q30
+// for |δ| < 2^-16, and θ̂ (or m²'s mantissa) moves far less than that per tick. False (y unchanged)
+// otherwise, or when the result would leave the format: the caller then takes the full reciprocal.
+template <class X>
+bool refine_inverse(X x, fx::Fixed<30, u::One>& y) {
+  constexpr int kF = X::kFrac + 30;  // x·y's format; δ·2^kF needs kF ≤ 61
+  static_assert(kF >= 48 && kF <= 61);
+  const std::int64_t e = (std::int64_t{1} << kF) - raw_product(x, y);  // δ at Q(kF)
   const auto e_hi = static_cast<std::uint32_t>(static_cast<std::uint64_t>(e) >> 32);
-  if (e_hi + (std::uint32_t{1} << 11) >= (std::uint32_t{1} << 12)) return false;  // |e| ≥ 2^43: |δ| ≥ 2^-16
-  const auto e32 = static_cast<std::int32_t>(e >> 27);  // δ at Q32, |δ| ≤ 2^16 lsb
+  constexpr std::uint32_t kHalfRange = std::uint32_t{1} << (kF - 48);          // |δ| < 2^-16: |e_hi| < 2^(kF−48)
+  if (e_hi + kHalfRange >= 2u * kHalfRange) return false;
+  const auto e32 = static_cast<std::int32_t>(e >> (kF - 32));  // δ at Q32, |δ| ≤ 2^16 lsb
   const auto c = static_cast<std::int32_t>((std::int64_t{y.raw()} * e32 + (std::int64_t{1} << 31)) >> 32);  // y·δ, Q30
   std::int32_t out = 0;
   if (__builtin_add_overflow(y.raw(), c, &out)) return false;
-  y = PeInvParam::from_raw(out);
+  y = fx::Fixed<30, u::One>::from_raw(out);
   return true;
 }
 
@@ -235,6 +239,8 @@ void PeIdentifier::reset() {
   theta_ = {PeParam::from(1.0), PeParam::from(1.0)};
   theta_acc_ = {theta_.rho.wide().align<55>(), theta_.kappa.wide().align<55>()};
   inv_rho_ = inv_kappa_ = PeInvParam::from(1.0);
+  inv_mantissa_ = Mantissa::zero();  // δ = 1 outside the Newton step's range: the first step takes the reciprocal
+  mantissa_shift_ = 0;
   wheel_ = initial_;
   have_previous_ = false;
   filter_started_ = false;
@@ -384,8 +390,12 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
     }
     // θ̂ ← θ̂_k + (T/τ)·g/m², with m² = mantissa·2^shift (raw) so that g/m² loses no precision.
     const Normalised n = normalise(m2);
-    const Mantissa inv_mantissa = inverse_mantissa(n.mantissa);
-    const StepGain gain = fx::narrow<StepGain>(step_gain_ * inv_mantissa, sat);
+    // m² is a sum of filtered terms: its mantissa, like θ̂, moves little per tick (same shift).
+    if (n.shift != mantissa_shift_ || !refine_inverse(n.mantissa, inv_mantissa_)) {
+      inv_mantissa_ = inverse_mantissa(n.mantissa);
+      mantissa_shift_ = n.shift;
+    }
+    const StepGain gain = fx::narrow<StepGain>(step_gain_ * inv_mantissa_, sat);
     // g_j·2^-shift read at Q30 and then rounded to Q24, done as one shift by shift + 6 (one rounding).
     const int gshift = n.shift + 6;
     const bool word_shift = gshift >= 2 && gshift <= 32;

@@ -115,6 +115,39 @@ TEST(PeIdentifier, MatchesDoubleReferenceTickByTick) {
   EXPECT_LT(worst_a2, 3e-6);
 }
 
+// One tick of the identifier alone and of the double reference on the same hand-made tick values:
+// false if they disagree on the skip or anything saturated; widens the worst relative |Δâ1|, |Δâ2|.
+struct HandTick {
+  Inputs in;
+  JointTrig trig;
+  Configuration conf;
+  PlatformCommand pc;
+};
+bool compare_tick(PeIdentifier& pe, ref::Pe& r, const Config& cfg, const HandTick& h, Saturation& sat,
+                  double& worst_a1, double& worst_a2) {
+  const PeIdentifier::Result res = pe.update(h.in, h.conf, h.trig, h.pc, sat);
+  ref::Tick tk{};
+  std::tie(tk.xE, tk.yE, tk.D) = std::tuple(to_double(h.conf.x_hat), to_double(h.conf.y_hat), to_double(h.conf.D_hat));
+  std::tie(tk.e6, tk.vP, tk.wP) = std::tuple(to_double(h.trig.e6_angle), to_double(h.pc.v_Pd), to_double(h.pc.omega_Pd));
+  const auto rr = r.update(in_of(h.in), tk, gains_of(cfg));
+  worst_a1 = std::max(worst_a1, std::fabs(to_double(pe.wheel_params().a1) - r.a1()) / r.a1());
+  worst_a2 = std::max(worst_a2, std::fabs(to_double(pe.wheel_params().a2) - r.a2()) / r.a2());
+  return res.skipped == rr[0] && sat.count() == 0u;
+}
+
+// The hand-made tick values of the identifier-alone tests, at a moderate speed (times v_scale).
+HandTick moderate_values(int k, const Inputs& in, double v_scale = 1.0) {
+  const double t = 0.01 * k;
+  HandTick h{in, {}, {}, {}};
+  h.trig.e6_angle = to_fixed<Angle>(0.4 + 0.1 * std::sin(0.8 * t), "e6");
+  h.trig.e6 = fx::sincos(h.trig.e6_angle);
+  h.conf.x_hat = to_fixed<Length>(0.5 + 0.05 * std::sin(t), "x");
+  h.conf.y_hat = to_fixed<Length>(0.6 + 0.01 * std::cos(t), "y");
+  h.conf.D_hat = to_fixed<Length>(0.8, "D");
+  h.pc = {to_fixed<Speed>(v_scale * (0.5 + 0.3 * std::sin(0.5 * t)), "v"), to_fixed<Rate>(0.5 + 0.2 * std::cos(0.7 * t), "w")};
+  return h;
+}
+
 // A platform speed of about 4.5 m/s (beyond what the wheel-rate formats allow the whole controller,
 // hence the identifier alone with hand-made tick values): W_f(1, 1) = −v·cos e6/ρ̂ is beyond ±2,
 // so m² and g take their overflow-checked sums (the unchecked ones need every factor within
@@ -128,27 +161,11 @@ TEST(PeIdentifier, LargeRegressorTakesCheckedSumsAndMatchesReference) {
   ref::Pe r = reference_pe(cfg);
   double worst_a1 = 0, worst_a2 = 0;
   for (int k = 0; k < 1000; ++k) {
-    const double t = 0.01 * k;
-    const Inputs in = sequence_inputs(k, 4.0, 0.5);
-    JointTrig trig{};
-    trig.e6_angle = to_fixed<Angle>(0.4 + 0.1 * std::sin(0.8 * t), "e6");
-    trig.e6 = fx::sincos(trig.e6_angle);
-    Configuration conf{};
-    conf.x_hat = to_fixed<Length>(2.1, "x");  // beyond 2 m: the lever arms' checked sums too
-    conf.y_hat = to_fixed<Length>(0.6 + 0.01 * std::cos(t), "y");
-    conf.D_hat = to_fixed<Length>(0.8, "D");
-    const PlatformCommand pc{to_fixed<Speed>(4.5 + 0.3 * std::sin(0.5 * t), "v"),
-                             to_fixed<Rate>(0.5 + 0.2 * std::cos(0.7 * t), "w")};
-    ASSERT_GT(std::fabs(to_double(pc.v_Pd) * to_double(trig.e6.cos)), 2.0 * 1.4);  // |W(1, 1)| > 2 for ρ̂ ≤ 1.4
-    const PeIdentifier::Result res = pe.update(in, conf, trig, pc, sat);
-    ref::Tick tk{};
-    std::tie(tk.xE, tk.yE, tk.D) = std::tuple(to_double(conf.x_hat), to_double(conf.y_hat), to_double(conf.D_hat));
-    std::tie(tk.e6, tk.vP, tk.wP) = std::tuple(to_double(trig.e6_angle), to_double(pc.v_Pd), to_double(pc.omega_Pd));
-    const auto rr = r.update(in_of(in), tk, gains_of(cfg));
-    ASSERT_EQ(res.skipped, rr[0]) << "tick " << k;
-    ASSERT_EQ(sat.count(), 0u) << "tick " << k;
-    worst_a1 = std::max(worst_a1, std::fabs(to_double(pe.wheel_params().a1) - r.a1()) / r.a1());
-    worst_a2 = std::max(worst_a2, std::fabs(to_double(pe.wheel_params().a2) - r.a2()) / r.a2());
+    HandTick h = moderate_values(k, sequence_inputs(k, 4.0, 0.5));
+    h.conf.x_hat = to_fixed<Length>(2.1, "x");  // beyond 2 m: the lever arms' checked sums too
+    h.pc.v_Pd = to_fixed<Speed>(4.5 + 0.3 * std::sin(0.5 * 0.01 * k), "v");
+    ASSERT_GT(std::fabs(to_double(h.pc.v_Pd) * to_double(h.trig.e6.cos)), 2.0 * 1.4);  // |W(1, 1)| > 2 for ρ̂ ≤ 1.4
+    ASSERT_TRUE(compare_tick(pe, r, cfg, h, sat, worst_a1, worst_a2)) << "tick " << k;
   }
   EXPECT_GT(std::fabs(r.rho - 1.0) + std::fabs(r.kappa - 1.0), 1e-3);  // the estimates moved
   std::printf("pe fixed vs double, v_P ≈ 4.5 m/s: max relative |Δâ1| %.3g, |Δâ2| %.3g\n", worst_a1, worst_a2);
@@ -156,20 +173,33 @@ TEST(PeIdentifier, LargeRegressorTakesCheckedSumsAndMatchesReference) {
   EXPECT_LT(worst_a2, 3e-6);
 }
 
-// One tick of the identifier alone, with hand-made tick values (as in the test above) at a moderate
+// One tick of the identifier alone, with the hand-made tick values of moderate_values at a moderate
 // speed, so that z, ε, m² and g stay within the ranges of their unchecked sums.
 PeIdentifier::Result moderate_tick(PeIdentifier& pe, int k, const Inputs& in, Saturation& sat) {
-  const double t = 0.01 * k;
-  JointTrig trig{};
-  trig.e6_angle = to_fixed<Angle>(0.4 + 0.1 * std::sin(0.8 * t), "e6");
-  trig.e6 = fx::sincos(trig.e6_angle);
-  Configuration conf{};
-  conf.x_hat = to_fixed<Length>(0.5 + 0.05 * std::sin(t), "x");
-  conf.y_hat = to_fixed<Length>(0.6 + 0.01 * std::cos(t), "y");
-  conf.D_hat = to_fixed<Length>(0.8, "D");
-  const PlatformCommand pc{to_fixed<Speed>(0.5 + 0.3 * std::sin(0.5 * t), "v"),
-                           to_fixed<Rate>(0.5 + 0.2 * std::cos(0.7 * t), "w")};
-  return pe.update(in, conf, trig, pc, sat);
+  const HandTick h = moderate_values(k, in);
+  return pe.update(h.in, h.conf, h.trig, h.pc, sat);
+}
+
+// The step divides by m² through 1/mantissa(m²), a Newton step from the last one while m²'s exponent
+// stays and its mantissa moves by less than 2^-16, the full reciprocal otherwise. Platform speed
+// steps (×0.6 → ×2.4 → ×0.3 of the moderate ticks' speed: m² moves by 16 and 1/64, through many exponents as W_f follows)
+// take both paths, in turn and back; the identifier follows the double reference all along.
+TEST(PeIdentifier, MantissaReciprocalNewtonAndFullAgreeWithReference) {
+  const Config cfg = paper_config(WheelLaw::pe);
+  Saturation sat;
+  PeIdentifier pe;
+  pe.configure(cfg, sat);
+  ref::Pe r = reference_pe(cfg);
+  double worst_a1 = 0, worst_a2 = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const double v = k < 1000 ? 0.6 : (k < 2000 ? 2.4 : 0.3);  // × (0.5 + 0.3 sin): 0.12 .. 1.92 m/s
+    const HandTick h = moderate_values(k, sequence_inputs(k, v, 0.2), v);
+    ASSERT_TRUE(compare_tick(pe, r, cfg, h, sat, worst_a1, worst_a2)) << "tick " << k;
+  }
+  EXPECT_GT(std::fabs(r.rho - 1.0) + std::fabs(r.kappa - 1.0), 1e-3);  // the estimates moved
+  std::printf("pe fixed vs double, speed steps: max relative |Δâ1| %.3g, |Δâ2| %.3g\n", worst_a1, worst_a2);
+  EXPECT_LT(worst_a1, 3e-6);
+  EXPECT_LT(worst_a2, 3e-6);
 }
 
 // With lo < 1/2 the bound 1/lo of θ̂ is above 2, so z and ε take their overflow-checked sums

@@ -55,6 +55,8 @@ class PeIdentifier {
   PeParams theta_{};
   std::array<fx::Wide<55>, 2> theta_acc_{};  // θ̂ at Q55, rounded into theta_ (see LinkAccumulator)
   PeInvParam inv_rho_{}, inv_kappa_{};
+  Mantissa inv_mantissa_{};      // 1/mantissa(m²) of the last step, the Newton step's start (0: none)
+  int mantissa_shift_ = 0;       // m²'s exponent then (the Newton step needs the same one)
   WheelParams wheel_{};
   bool have_previous_ = false;   // tick k−1's memory below is valid
   bool filter_started_ = false;
