@@ -52,7 +52,7 @@ bool shifted_small(fx::Wide<56> g, int shift, NormalisedGradient& out) {
   const auto hi = static_cast<std::int32_t>(static_cast<std::uint32_t>(u >> 32));
   const int s = shift - 1;  // 1..31
   const auto t = static_cast<std::int32_t>((lo >> s) | (static_cast<std::uint32_t>(hi) << (32 - s)));
-  if ((hi >> s) != (t >> 31)) return false;
+  if ((hi >> s) != (t < 0 ? -1 : 0)) return false;
   out = NormalisedGradient::from_raw((t >> 1) + (t & 1));
   return true;
 }
@@ -258,11 +258,13 @@ std::array<PeRate, 3> PeIdentifier::measured_regression(const Inputs& in, Satura
   const auto& w = prev_W_;
   const PeParam rho = prev_theta_.rho, kappa = prev_theta_.kappa;
   std::int32_t d1 = 0, d2 = 0, d3 = 0;
-  const bool wrapped = __builtin_sub_overflow(in.e1.raw(), prev_e1_.raw(), &d1) |
-                       __builtin_sub_overflow(in.e2.raw(), prev_e2_.raw(), &d2) |
-                       __builtin_sub_overflow(in.e3.raw(), prev_e3_.raw(), &d3);
-  // |x| ≤ 2^b exactly when (x ^ (x >> 31)) < 2^b (it is x for x ≥ 0 and −x − 1 below).
-  const auto mag = [](std::int32_t x) { return static_cast<std::uint32_t>(x ^ (x >> 31)); };
+  // All three differences are formed (no short circuit): the small path reads d1, d2, d3.
+  const bool wrapped1 = __builtin_sub_overflow(in.e1.raw(), prev_e1_.raw(), &d1);
+  const bool wrapped2 = __builtin_sub_overflow(in.e2.raw(), prev_e2_.raw(), &d2);
+  const bool wrapped3 = __builtin_sub_overflow(in.e3.raw(), prev_e3_.raw(), &d3);
+  const bool wrapped = wrapped1 || wrapped2 || wrapped3;
+  // |x| ≤ 2^b exactly when (x < 0 ? ~x : x) < 2^b (it is x for x ≥ 0 and −x − 1 below).
+  const auto mag = [](std::int32_t x) { return static_cast<std::uint32_t>(x < 0 ? ~x : x); };
   const bool small = !wrapped && theta_below_2_ &&
                      (((mag(d1) | mag(d2)) >> 27) | ((mag(prev_e1_.raw()) | mag(prev_e2_.raw())) >> 29) |
                       (mag(d3) >> 20) | (mag(prev_e3_.raw()) >> 26)) == 0;
@@ -274,11 +276,11 @@ std::array<PeRate, 3> PeIdentifier::measured_regression(const Inputs& in, Satura
     // the same sums without overflow checks.
     const std::int64_t inv_t = inv_period_.raw();
     const auto row = [&](std::int32_t d, Gain k, SeamError e, std::size_t i) {
-      return fx::Wide<57>::from_raw(std::int64_t{d * 16} * inv_t + raw_product(k, e) + raw_product(w[i][0], rho) +
+      return fx::Wide<57>::from_raw(std::int64_t{static_cast<std::int32_t>(d * 16)} * inv_t + raw_product(k, e) + raw_product(w[i][0], rho) +
                                     raw_product(w[i][1], kappa));
     };
-    const fx::Wide<57> z3 = fx::Wide<57>::from_raw(std::int64_t{d3 * 512} * inv_t +
-                                                   std::int64_t{k_[2].raw()} * (prev_e3_.raw() * 32) +
+    const fx::Wide<57> z3 = fx::Wide<57>::from_raw(std::int64_t{static_cast<std::int32_t>(d3 * 512)} * inv_t +
+                                                   std::int64_t{k_[2].raw()} * static_cast<std::int32_t>(prev_e3_.raw() * 32) +
                                                    raw_product(w[2][1], kappa));
     return {fx::narrow<PeRate>(row(d1, k_[0], prev_e1_, 0), sat), fx::narrow<PeRate>(row(d2, k_[1], prev_e2_, 1), sat),
             fx::narrow<PeRate>(z3, sat)};
@@ -410,7 +412,7 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
       theta_acc_[j] = fx::Wide<55>::from_raw(theta_acc_[j].raw() + (ratio * gain).raw());
       next[j] = fx::narrow<PeParam>(theta_acc_[j], sat);
       if (project(next[j])) {
-        theta_acc_[j] = fx::Wide<55>::from_raw(std::int64_t{next[j].raw()} * (std::int64_t{1} << 26));  // exact
+        theta_acc_[j] = fx::Wide<55>::from_raw(static_cast<std::int64_t>(next[j].raw()) * (std::int64_t{1} << 26));  // exact
         r.projected = true;
       }
     }
