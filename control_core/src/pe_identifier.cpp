@@ -144,10 +144,11 @@ PeRate filtered(PeRate a, PeRate b, FilterGain alpha, FilterGain one_minus_alpha
   return PeRate::from_raw(static_cast<std::int32_t>((sum + (std::int64_t{1} << 30)) >> 31));
 }
 
-// |x| ≤ 2^b exactly when magnitude(x) < 2^b: x ^ (x >> 31) is x for x ≥ 0 and −x − 1 below.
+// |x| ≤ 2^b exactly when magnitude(x) < 2^b: it is x for x ≥ 0 and −x − 1 (= ~x) below.
+std::uint32_t magnitude(std::int32_t x) { return static_cast<std::uint32_t>(x < 0 ? ~x : x); }
 template <class T>
 std::uint32_t magnitude(T x) {
-  return static_cast<std::uint32_t>(x.raw() ^ (x.raw() >> 31));
+  return magnitude(x.raw());
 }
 
 // a + b without the int64 overflow check, for sums whose bound (stated where they are formed) is
@@ -167,10 +168,10 @@ PeRate negated_rate(Rate x, Saturation& sat) {
 }
 
 // True when every entry of W_f·S (its zero (3, 1) aside) and of S·ε lies in [−2, 2), i.e. |raw| ≤ 2^29:
-// x ^ (x >> 31) is x for x ≥ 0 and −x − 1 below, so their OR is below 2^29 exactly then.
+// the OR of their magnitudes is below 2^29 exactly then.
 bool all_below_2(const Regressor& ws, const std::array<PeRate, 3>& eps) {
   std::uint32_t bits = 0;
-  const auto add = [&bits](PeRate x) { bits |= static_cast<std::uint32_t>(x.raw() ^ (x.raw() >> 31)); };
+  const auto add = [&bits](PeRate x) { bits |= magnitude(x); };
   add(ws[0][0]);
   add(ws[0][1]);
   add(ws[1][0]);
@@ -263,11 +264,9 @@ std::array<PeRate, 3> PeIdentifier::measured_regression(const Inputs& in, Satura
   const bool wrapped2 = __builtin_sub_overflow(in.e2.raw(), prev_e2_.raw(), &d2);
   const bool wrapped3 = __builtin_sub_overflow(in.e3.raw(), prev_e3_.raw(), &d3);
   const bool wrapped = wrapped1 || wrapped2 || wrapped3;
-  // |x| ≤ 2^b exactly when (x < 0 ? ~x : x) < 2^b (it is x for x ≥ 0 and −x − 1 below).
-  const auto mag = [](std::int32_t x) { return static_cast<std::uint32_t>(x < 0 ? ~x : x); };
   const bool small = !wrapped && theta_below_2_ &&
-                     (((mag(d1) | mag(d2)) >> 27) | ((mag(prev_e1_.raw()) | mag(prev_e2_.raw())) >> 29) |
-                      (mag(d3) >> 20) | (mag(prev_e3_.raw()) >> 26)) == 0;
+                     (((magnitude(d1) | magnitude(d2)) >> 27) | ((magnitude(prev_e1_) | magnitude(prev_e2_)) >> 29) |
+                      (magnitude(d3) >> 20) | (magnitude(prev_e3_) >> 26)) == 0;
   if (small) {
     // Bounds on the raw sums (0 < k < 2^31, 0 < 1/T ≤ 2^30 lsb by validation, 0 < θ̂ < 2^30 lsb by
     // theta_below_2_, |W| < 2^31), with |Δe1,2| ≤ 2^27 (1/64 m), |e1,2| ≤ 2^29 (1/16 m), |Δe3| ≤ 2^20

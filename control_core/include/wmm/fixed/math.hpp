@@ -202,6 +202,12 @@ constexpr std::uint64_t turn_units(std::int32_t raw) {
   constexpr auto kHi = static_cast<std::int32_t>((kK - static_cast<std::uint64_t>(std::int64_t{kLo})) >> 32);
   return static_cast<std::uint64_t>(std::int64_t{raw} * std::int64_t{kHi} + mul_hi(raw, kLo));
 }
+// sin and cos of raw·2^-F rad for an int32 raw, 9 <= F <= 32 (both overloads below).
+template <int F>
+SinCos sincos_of_raw(std::int32_t raw) {
+  const std::uint64_t t = turn_units<F>(raw);
+  return sincos_knot(static_cast<std::uint32_t>(t >> 32), static_cast<std::uint32_t>(t));
+}
 }  // namespace detail
 
 // sin and cos of any angle of the format (0 <= F <= 32), reduced modulo 2π internally:
@@ -214,8 +220,7 @@ template <int F>
 [[nodiscard]] SinCos sincos(Fixed<F, unit::Radian> angle) {
   static_assert(F >= 0 && F <= 32, "sincos supports 0..32 fraction bits");
   if constexpr (F >= 9) {
-    const std::uint64_t t = detail::turn_units<F>(angle.raw());
-    return detail::sincos_knot(static_cast<std::uint32_t>(t >> 32), static_cast<std::uint32_t>(t));
+    return detail::sincos_of_raw<F>(angle.raw());
   } else {
     return detail::sincos_turn(detail::turn_of_wide<F>(angle.raw()));
   }
@@ -229,10 +234,7 @@ template <int F>
 [[nodiscard]] SinCos sincos(Wide<F> angle) {
   if constexpr (F >= 9) {  // int32 values as in the Fixed overload, so that both agree exactly
     const std::int64_t raw = angle.raw();
-    if (raw >= INT32_MIN && raw <= INT32_MAX) {
-      const std::uint64_t t = detail::turn_units<F>(static_cast<std::int32_t>(raw));
-      return detail::sincos_knot(static_cast<std::uint32_t>(t >> 32), static_cast<std::uint32_t>(t));
-    }
+    if (raw >= INT32_MIN && raw <= INT32_MAX) return detail::sincos_of_raw<F>(static_cast<std::int32_t>(raw));
   }
   return detail::sincos_turn(detail::turn_of_wide<F>(angle.raw()));
 }
