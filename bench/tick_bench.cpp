@@ -263,8 +263,23 @@ int main() {
   g_out.text(" empty ");
   g_out.number(b - a);
   g_out.put('\n');
-  if (const int rc = run(WheelLaw::paper, "paper"); rc != 0) return rc;
-  if (const int rc = run(WheelLaw::pe, "pe"); rc != 0) return rc;
+  // Both laws unless the command line's last word (-semihosting-config ...,arg=LAW) names one:
+  // tools/profile-tick. Without args QEMU passes the kernel's path.
+  char cmdline[256] = {};
+  const char* last = cmdline;
+  if (wmm::rt::semihost_cmdline(cmdline, sizeof(cmdline)) > 0) {
+    for (const char* c = cmdline; *c != '\0'; ++c) {
+      if (*c == ' ') last = c + 1;
+    }
+  }
+  const bool only_pe = std::strcmp(last, "pe") == 0, only_paper = std::strcmp(last, "paper") == 0;
+  const bool want_pe = !only_paper, want_paper = !only_pe;
+  if (want_paper) {
+    if (const int rc = run(WheelLaw::paper, "paper"); rc != 0) return rc;
+  }
+  if (want_pe) {
+    if (const int rc = run(WheelLaw::pe, "pe"); rc != 0) return rc;
+  }
   g_out.text("stack ");
   g_out.number(wmm_rt_stack_used());
   g_out.text("\nend\n");

@@ -143,6 +143,14 @@ PeRate filtered(PeRate a, PeRate b, FilterGain alpha, FilterGain one_minus_alpha
   const std::int64_t sum = std::int64_t{a.raw()} * one_minus_alpha.raw() + std::int64_t{b.raw()} * alpha.raw();
   return PeRate::from_raw(static_cast<std::int32_t>((sum + (std::int64_t{1} << 30)) >> 31));
 }
+// The same value as a + round(α·(b − a)): (1−α)·a + α·b = a·2^31 + α·(b − a) at Q31 and a is whole.
+// With 2α < 2^31 (alpha2 = 2α at Q32) that is the rounded high word of alpha2·(b − a), one
+// multiply-accumulate; when b − a leaves the int32 range, the form above.
+PeRate filtered_by_difference(PeRate a, PeRate b, std::int32_t alpha2, FilterGain alpha, FilterGain one_minus_alpha) {
+  std::int32_t d = 0;
+  if (__builtin_sub_overflow(b.raw(), a.raw(), &d)) return filtered(a, b, alpha, one_minus_alpha);
+  return PeRate::from_raw(fx::detail::mul_hi_round_add(a.raw(), d, alpha2));  // between a and b: no overflow
+}
 
 // |x| ≤ 2^b exactly when magnitude(x) < 2^b: it is x for x ≥ 0 and −x − 1 (= ~x) below.
 std::uint32_t magnitude(std::int32_t x) { return static_cast<std::uint32_t>(x < 0 ? ~x : x); }
@@ -197,7 +205,8 @@ FilterGain filter_gain(Gain lambda, Period period, Saturation& sat) {
   return fx::narrow<FilterGain>(x * h, sat);
 }
 
-Regressor pe_regressor(const Inputs& in, const Configuration& conf, const JointTrig& trig,
+namespace {
+WMM_TICK_INLINE Regressor regressor_of(const Inputs& in, const Configuration& conf, const JointTrig& trig,
                        const PlatformCommand& platform, PeInvParam inv_rho, PeInvParam inv_kappa, Saturation& sat) {
   const Speed sv = fx::narrow<Speed>(platform.v_Pd * inv_rho, sat);
   const Rate sw = fx::narrow<Rate>(platform.omega_Pd * inv_kappa, sat);
@@ -220,11 +229,18 @@ Regressor pe_regressor(const Inputs& in, const Configuration& conf, const JointT
   w[2] = {PeRate::zero(), negated_rate(sw, sat)};
   return w;
 }
+}  // namespace
+
+Regressor pe_regressor(const Inputs& in, const Configuration& conf, const JointTrig& trig,
+                       const PlatformCommand& platform, PeInvParam inv_rho, PeInvParam inv_kappa, Saturation& sat) {
+  return regressor_of(in, conf, trig, platform, inv_rho, inv_kappa, sat);
+}
 
 void PeIdentifier::configure(const Config& cfg, Saturation& sat) {
   using InvTime = fx::Fixed<24, u::PerSecond>;  // ±128 1/s: 1/τ (validation: τ > T ≥ 1/128 s)
   alpha_ = filter_gain(cfg.pe.lambda, cfg.period, sat);
   one_minus_alpha_ = fx::narrow<FilterGain>(fx::Wide<31>::from_raw(std::int64_t{1} << 31) - alpha_.wide(), sat);
+  alpha2_ = alpha_.raw() < (std::int32_t{1} << 30) ? alpha_.raw() * 2 : 0;  // 2α at Q32 when it fits (α < 1/2)
   step_gain_ = fx::narrow<StepGain>(cfg.period * fx::reciprocal<InvTime>(cfg.pe.tau, sat), sat);
   inv_period_ = fx::reciprocal<InvPeriod>(cfg.period, sat);
   v_n_squared_ = cfg.pe.v_n * cfg.pe.v_n;  // Q56, exact
@@ -251,7 +267,7 @@ void PeIdentifier::reset() {
   projections_ = 0;
 }
 
-std::array<PeRate, 3> PeIdentifier::measured_regression(const Inputs& in, Saturation& sat) const {
+[[gnu::always_inline]] inline std::array<PeRate, 3> PeIdentifier::measured_regression(const Inputs& in, Saturation& sat) const {
   // z = Δe/T − n_{k−1} + W_{k−1}·θ̂_{k−1}, with n = −K·e.
   // W's entry (3, 1) is zero by construction (pe_regressor): row 3 has the κ column only.
   // Rows 1, 2 at Q57 (±64 m/s): SeamError·InvPeriod is Q53, Gain·SeamError Q57.
@@ -309,7 +325,7 @@ bool PeIdentifier::project(PeParam& p) const {
   return false;
 }
 
-void PeIdentifier::set_estimates(Saturation& sat) {
+[[gnu::always_inline]] inline void PeIdentifier::set_estimates(Saturation& sat) {
   // Usually one Newton step each from last tick's 1/ρ̂, 1/κ̂ (refine_inverse); otherwise both
   // from one reciprocal: 1/(ρ̂κ̂) times κ̂ and ρ̂. With θ̂ in [1/hi, 1/lo] and 1/4 < lo < 1 < hi < 4
   // (validation), ρ̂κ̂ < 16 and 1/(ρ̂κ̂) < 16: both fit Q27 (±16).
@@ -331,7 +347,7 @@ void PeIdentifier::set_wheel(Saturation& sat) {
 PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration& conf, const JointTrig& trig,
                                           const PlatformCommand& platform, Saturation& sat) {
   Result r;
-  const Regressor w_now = pe_regressor(in, conf, trig, platform, inv_rho_, inv_kappa_, sat);
+  const Regressor w_now = regressor_of(in, conf, trig, platform, inv_rho_, inv_kappa_, sat);
   const PeParams theta_now = theta_;
   r.skipped = !have_previous_ || in.v_R != prev_v_R_ || in.omega_R != prev_omega_R_;
   if (!r.skipped) {
@@ -341,11 +357,17 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
       W_f_ = prev_W_;
       filter_started_ = true;
     } else {
-      const auto f = [this](PeRate a, PeRate b) { return filtered(a, b, alpha_, one_minus_alpha_); };
-      z_f_ = {f(z_f_[0], z[0]), f(z_f_[1], z[1]), f(z_f_[2], z[2])};
-      W_f_[0] = {f(W_f_[0][0], prev_W_[0][0]), f(W_f_[0][1], prev_W_[0][1])};
-      W_f_[1] = {f(W_f_[1][0], prev_W_[1][0]), f(W_f_[1][1], prev_W_[1][1])};
-      W_f_[2][1] = f(W_f_[2][1], prev_W_[2][1]);  // W(3, 1) = 0, so W_f(3, 1) stays 0
+      const auto filter = [this, &z](auto f) {
+        z_f_ = {f(z_f_[0], z[0]), f(z_f_[1], z[1]), f(z_f_[2], z[2])};
+        W_f_[0] = {f(W_f_[0][0], prev_W_[0][0]), f(W_f_[0][1], prev_W_[0][1])};
+        W_f_[1] = {f(W_f_[1][0], prev_W_[1][0]), f(W_f_[1][1], prev_W_[1][1])};
+        W_f_[2][1] = f(W_f_[2][1], prev_W_[2][1]);  // W(3, 1) = 0, so W_f(3, 1) stays 0
+      };
+      if (alpha2_ != 0) {
+        filter([this](PeRate a, PeRate b) { return filtered_by_difference(a, b, alpha2_, alpha_, one_minus_alpha_); });
+      } else {
+        filter([this](PeRate a, PeRate b) { return filtered(a, b, alpha_, one_minus_alpha_); });
+      }
     }
     // ε = z_f − W_f·θ̂_k; S = diag(1, 1, D̂²) is applied by scaling row 3 with D̂ (Q57, ±64).
     std::array<PeRate, 3> eps{};

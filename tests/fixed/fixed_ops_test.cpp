@@ -150,6 +150,27 @@ TEST(Mul, RoundsAndSaturates) {
   }
 }
 
+TEST(MulHigh, IsNarrowOfTheProductAndNeverSaturates) {
+  // The int32 edges: (−2^31)² = 2^62 rounds to 2^30, and every other product's high word fits too.
+  const std::int32_t edges[] = {0, 1, -1, 2, -2, INT32_MAX, INT32_MIN, INT32_MAX - 1, INT32_MIN + 1, 1 << 30, -(1 << 30)};
+  Rng rng(12);
+  for (int i = 0; i < 200'121; ++i) {
+    const std::int32_t a = i < 121 ? edges[i % 11] : rng.i32_any_scale();
+    const std::int32_t b = i < 121 ? edges[i / 11] : rng.i32_any_scale();
+    const Narrowed ref = narrow_reference(static_cast<i128>(a) * b, 32);
+    ASSERT_FALSE(ref.saturated) << a << " * " << b;
+    ASSERT_EQ((mul_high<Fixed<22>>(Fixed<24>::from_raw(a), Fixed<30>::from_raw(b)).raw()), ref.raw) << a << " * " << b;
+    Saturation sat;
+    ASSERT_EQ((mul_high<Fixed<22>>(Fixed<24>::from_raw(a), Fixed<30>::from_raw(b)).raw()),
+              (narrow<Fixed<22>>(Fixed<24>::from_raw(a) * Fixed<30>::from_raw(b), sat).raw()));
+    ASSERT_FALSE(sat.any());
+    // The accumulating form adds the same rounded word, wrapping as uint32.
+    const std::int32_t c = static_cast<std::int32_t>(rng.i32_any_scale());
+    const auto wrapped = static_cast<std::int32_t>(static_cast<std::uint32_t>(c) + static_cast<std::uint32_t>(ref.raw));
+    ASSERT_EQ(detail::mul_hi_round_add(c, a, b), wrapped) << c << " + " << a << " * " << b;
+  }
+}
+
 // round(a·2^s / b), ties away from zero, saturating (div's documented rule).
 Narrowed div_reference(std::int32_t a, std::int32_t b, int s) {
   if (b == 0) return {a < 0 ? INT32_MIN : INT32_MAX, true};

@@ -176,6 +176,15 @@ int main() {
     }
     d.add(-1, sat.count());
   }
+  {
+    Digest d(out, "mul_high");  // SMMULR / SMMLAR on the M4, C elsewhere
+    for (int i = 0; i < kPoints; ++i) {
+      const std::int32_t a = i < 4 ? (i & 1 ? INT32_MIN : INT32_MAX) : rng.any_scale();
+      const std::int32_t b = i < 4 ? (i & 2 ? INT32_MIN : INT32_MAX) : rng.any_scale(), c = rng.i32();
+      d.add(a, mul_high<Fixed<22>>(Fixed<24>::from_raw(a), Fixed<30>::from_raw(b)).raw());
+      d.add(b, detail::mul_hi_round_add(c, a, b));
+    }
+  }
   out.str("end of vectors").endl();
   return 0;
 }

@@ -43,6 +43,7 @@ class PeIdentifier {
  private:
   // Derived constants.
   FilterGain alpha_{}, one_minus_alpha_{};
+  std::int32_t alpha2_ = 0;      // 2α at Q32 when α < 1/2, else 0 (filtered_by_difference)
   StepGain step_gain_{};         // T/τ
   InvPeriod inv_period_{};       // 1/T
   fx::Wide<56> v_n_squared_{};   // v_n² (m²/s²)

@@ -166,6 +166,43 @@ constexpr Wide<Fa + Fb> operator*(Fixed<Fa, Ua> a, Fixed<Fb, Ub> b) {
   return Wide<Fa + Fb>::from_raw(std::int64_t{x} * std::int64_t{y});
 }
 
+// --- high-word products -----------------------------------------------------------------
+
+namespace detail {
+// round(a·b·2^-32), ties up: the rounded high word of the exact product. It always fits an int32
+// (|a·b| ≤ 2^62). One SMMULR where the core has the DSP extension (the M4), else SMULL and a carry.
+constexpr std::int32_t mul_hi_round(std::int32_t a, std::int32_t b) {
+#if defined(__ARM_FEATURE_DSP)
+  if (!std::is_constant_evaluated()) {
+    std::int32_t r = 0;
+    __asm__("smmulr %0, %1, %2" : "=r"(r) : "r"(a), "r"(b));
+    return r;
+  }
+#endif
+  return static_cast<std::int32_t>((std::int64_t{a} * std::int64_t{b} + (std::int64_t{1} << 31)) >> 32);
+}
+// acc + round(a·b·2^-32), wrapping as int32 (callers rule overflow out). One SMMLAR on the M4.
+constexpr std::int32_t mul_hi_round_add(std::int32_t acc, std::int32_t a, std::int32_t b) {
+#if defined(__ARM_FEATURE_DSP)
+  if (!std::is_constant_evaluated()) {
+    std::int32_t r = 0;
+    __asm__("smmlar %0, %1, %2, %3" : "=r"(r) : "r"(a), "r"(b), "r"(acc));
+    return r;
+  }
+#endif
+  return static_cast<std::int32_t>(static_cast<std::uint32_t>(acc) +
+                                   static_cast<std::uint32_t>(mul_hi_round(a, b)));
+}
+}  // namespace detail
+
+// a·b rounded into R, whose format must be exactly Fa + Fb − 32 (the product's high word): the
+// same value as narrow<R>(a * b), which can never saturate here, in one instruction on the M4.
+template <class R, int Fa, class Ua, int Fb, class Ub>
+[[nodiscard]] constexpr R mul_high(Fixed<Fa, Ua> a, Fixed<Fb, Ub> b) {
+  static_assert(R::kFrac == Fa + Fb - 32, "mul_high: R's format must be the product's high word");
+  return R::from_raw(detail::mul_hi_round(a.raw(), b.raw()));
+}
+
 // --- rounding and saturation -------------------------------------------------------------
 
 // Rounds a Wide into the format of R; saturates (and counts it) when out of range.
