@@ -129,7 +129,7 @@ bool refine_inverse(X x, fx::Fixed<30, u::One>& y) {
   constexpr std::uint32_t kHalfRange = std::uint32_t{1} << (kF - 48);          // |δ| < 2^-16: |e_hi| < 2^(kF−48)
   if (e_hi + kHalfRange >= 2u * kHalfRange) return false;
   const auto e32 = static_cast<std::int32_t>(e >> (kF - 32));  // δ at Q32, |δ| ≤ 2^16 lsb
-  const auto c = static_cast<std::int32_t>((std::int64_t{y.raw()} * e32 + (std::int64_t{1} << 31)) >> 32);  // y·δ, Q30
+  const std::int32_t c = fx::detail::mul_hi_round(y.raw(), e32);  // y·δ, Q30
   std::int32_t out = 0;
   if (__builtin_add_overflow(y.raw(), c, &out)) return false;
   y = fx::Fixed<30, u::One>::from_raw(out);
@@ -175,16 +175,16 @@ PeRate negated_rate(Rate x, Saturation& sat) {
   return fx::narrow<PeRate>(-x.wide(), sat);
 }
 
-// True when every entry of W_f·S (its zero (3, 1) aside) and of S·ε lies in [−2, 2), i.e. |raw| ≤ 2^29:
+// True when every entry of W_f·S (its zero (3, 1) aside; ws21 = D̂·W_f(3, 2)) and of S·ε lies in [−2, 2), i.e. |raw| ≤ 2^29:
 // the OR of their magnitudes is below 2^29 exactly then.
-bool all_below_2(const Regressor& ws, const std::array<PeRate, 3>& eps) {
+bool all_below_2(const Regressor& w, PeRate ws21, const std::array<PeRate, 3>& eps) {
   std::uint32_t bits = 0;
   const auto add = [&bits](PeRate x) { bits |= magnitude(x); };
-  add(ws[0][0]);
-  add(ws[0][1]);
-  add(ws[1][0]);
-  add(ws[1][1]);
-  add(ws[2][1]);
+  add(w[0][0]);
+  add(w[0][1]);
+  add(w[1][0]);
+  add(w[1][1]);
+  add(ws21);
   add(eps[0]);
   add(eps[1]);
   add(eps[2]);
@@ -208,24 +208,42 @@ FilterGain filter_gain(Gain lambda, Period period, Saturation& sat) {
 namespace {
 WMM_TICK_INLINE Regressor regressor_of(const Inputs& in, const Configuration& conf, const JointTrig& trig,
                        const PlatformCommand& platform, PeInvParam inv_rho, PeInvParam inv_kappa, Saturation& sat) {
-  const Speed sv = fx::narrow<Speed>(platform.v_Pd * inv_rho, sat);
-  const Rate sw = fx::narrow<Rate>(platform.omega_Pd * inv_kappa, sat);
+  // sv = (â1/a1(0))·v_Pd, sw = (â2/a2(0))·ω_Pd. Below 2 m/s and 8 rad/s, v_Pd·4 and ω_Pd·4 fit their
+  // int32 exactly and each product is its own high word (the same value as the narrow).
+  Speed sv{};
+  Rate sw{};
+  if (((magnitude(platform.v_Pd) | magnitude(platform.omega_Pd)) >> 29) == 0) {
+    sv = fx::mul_high<Speed>(fx::Fixed<30, u::MetrePerSecond>::from_raw(platform.v_Pd.raw() * 4), inv_rho);
+    sw = fx::mul_high<Rate>(fx::Fixed<28, u::RadianPerSecond>::from_raw(platform.omega_Pd.raw() * 4), inv_kappa);
+  } else {
+    sv = fx::narrow<Speed>(platform.v_Pd * inv_rho, sat);
+    sw = fx::narrow<Rate>(platform.omega_Pd * inv_kappa, sat);
+  }
   const Trig c = trig.e6.cos, s = trig.e6.sin;
-  // Lever arms of the turn-rate column, Q59 (±16 m).
+  // Lever arms of the turn-rate column.
   Length arm1{}, arm2{};
-  if (((magnitude(conf.x_hat) | magnitude(conf.y_hat)) >> 30) == 0) {
-    // |x̂|, |ŷ| ≤ 2^30 lsb (2 m): each product with a Trig ≤ 2^61, e1,2 at Q59 ≤ 2^57, so
-    // |sum| ≤ 2^57 + 2^62 < 2^63: the same sums without overflow checks.
+  if (((magnitude(conf.x_hat) | magnitude(conf.y_hat)) >> 29) == 0) {
+    // |x̂|, |ŷ| ≤ 2^29 lsb (1 m): |ŷ·c − x̂·s| ≤ 2^29·(2^31 + 32) and e1,2 at Q59 < 2^57, so the sum at Q59
+    // stays below 2^61 − 2^29: no overflow, and its rounding to Q29 fits the int32 (no range check).
     const auto p = [](Length a, Trig b) { return raw_product(a, b); };
-    arm1 = fx::narrow<Length>(fx::Wide<59>::from_raw(up<59>(in.e2).raw() + p(conf.y_hat, c) - p(conf.x_hat, s)), sat);
-    arm2 = fx::narrow<Length>(fx::Wide<59>::from_raw(-up<59>(in.e1).raw() - p(conf.y_hat, s) - p(conf.x_hat, c)), sat);
+    const auto q29 = [](std::int64_t q59) { return Length::from_raw(static_cast<std::int32_t>((q59 + (std::int64_t{1} << 29)) >> 30)); };
+    arm1 = q29(up<59>(in.e2).raw() + p(conf.y_hat, c) - p(conf.x_hat, s));
+    arm2 = q29(-up<59>(in.e1).raw() - p(conf.y_hat, s) - p(conf.x_hat, c));
   } else {
     arm1 = fx::narrow<Length>(up<59>(in.e2) + conf.y_hat * c - conf.x_hat * s, sat);
     arm2 = fx::narrow<Length>(-up<59>(in.e1) - conf.y_hat * s - conf.x_hat * c, sat);
   }
   Regressor w;
-  w[0] = {fx::narrow<PeRate>(-(sv * c), sat), fx::narrow<PeRate>(sw * arm1, sat)};
-  w[1] = {fx::narrow<PeRate>(sv * s, sat), fx::narrow<PeRate>(sw * arm2, sat)};
+  if (((magnitude(sv) >> 29) | (magnitude(sw) >> 26)) == 0) {
+    // |sv| < 2 m/s and |sw| < 1 rad/s: sv·4 (Q30) and sw·32 (Q31) fit exactly, each entry a high word.
+    const auto sv4 = fx::Fixed<30, u::MetrePerSecond>::from_raw(sv.raw() * 4);
+    const auto sw32 = fx::Fixed<31, u::RadianPerSecond>::from_raw(sw.raw() * 32);
+    w[0] = {fx::mul_high<PeRate>(sv4, Trig::from_raw(-c.raw())), fx::mul_high<PeRate>(sw32, arm1)};  // |c| ≤ 2^30 + 16
+    w[1] = {fx::mul_high<PeRate>(sv4, s), fx::mul_high<PeRate>(sw32, arm2)};
+  } else {
+    w[0] = {fx::narrow<PeRate>(-(sv * c), sat), fx::narrow<PeRate>(sw * arm1, sat)};
+    w[1] = {fx::narrow<PeRate>(sv * s, sat), fx::narrow<PeRate>(sw * arm2, sat)};
+  }
   w[2] = {PeRate::zero(), negated_rate(sw, sat)};
   return w;
 }
@@ -243,6 +261,8 @@ void PeIdentifier::configure(const Config& cfg, Saturation& sat) {
   alpha2_ = alpha_.raw() < (std::int32_t{1} << 30) ? alpha_.raw() * 2 : 0;  // 2α at Q32 when it fits (α < 1/2)
   step_gain_ = fx::narrow<StepGain>(cfg.period * fx::reciprocal<InvTime>(cfg.pe.tau, sat), sat);
   inv_period_ = fx::reciprocal<InvPeriod>(cfg.period, sat);
+  // T/τ·4 at Q33 (exact) when T/τ < 1/4, so that the step gain is one high-word product; else 0.
+  step_gain_q33_ = decltype(step_gain_q33_)::from_raw(step_gain_.raw() < (std::int32_t{1} << 29) ? step_gain_.raw() * 4 : 0);
   v_n_squared_ = cfg.pe.v_n * cfg.pe.v_n;  // Q56, exact
   lo_ = fx::reciprocal<PeParam>(cfg.pe.hi, sat);
   hi_ = fx::reciprocal<PeParam>(cfg.pe.lo, sat);
@@ -275,15 +295,11 @@ void PeIdentifier::reset() {
   const auto& w = prev_W_;
   const PeParam rho = prev_theta_.rho, kappa = prev_theta_.kappa;
   std::int32_t d1 = 0, d2 = 0, d3 = 0;
-  // All three differences are formed (no short circuit): the small path reads d1, d2, d3.
-  const bool wrapped1 = __builtin_sub_overflow(in.e1.raw(), prev_e1_.raw(), &d1);
-  const bool wrapped2 = __builtin_sub_overflow(in.e2.raw(), prev_e2_.raw(), &d2);
-  const bool wrapped3 = __builtin_sub_overflow(in.e3.raw(), prev_e3_.raw(), &d3);
-  const bool wrapped = wrapped1 || wrapped2 || wrapped3;
-  const bool small = !wrapped && theta_below_2_ &&
-                     (((magnitude(d1) | magnitude(d2)) >> 27) | ((magnitude(prev_e1_) | magnitude(prev_e2_)) >> 29) |
-                      (magnitude(d3) >> 20) | (magnitude(prev_e3_) >> 26)) == 0;
-  if (small) {
+  if (theta_below_2_ && !__builtin_sub_overflow(in.e1.raw(), prev_e1_.raw(), &d1) &&
+      !__builtin_sub_overflow(in.e2.raw(), prev_e2_.raw(), &d2) &&
+      !__builtin_sub_overflow(in.e3.raw(), prev_e3_.raw(), &d3) &&
+      (((magnitude(d1) | magnitude(d2)) >> 27) | ((magnitude(prev_e1_) | magnitude(prev_e2_)) >> 29) |
+       (magnitude(d3) >> 20) | (magnitude(prev_e3_) >> 26)) == 0) {
     // Bounds on the raw sums (0 < k < 2^31, 0 < 1/T ≤ 2^30 lsb by validation, 0 < θ̂ < 2^30 lsb by
     // theta_below_2_, |W| < 2^31), with |Δe1,2| ≤ 2^27 (1/64 m), |e1,2| ≤ 2^29 (1/16 m), |Δe3| ≤ 2^20
     // (2^-8 rad, so Δe3 needs no wrap), |e3| ≤ 2^26 (1/4 rad) lsb, Δe·16, Δe3·512 and e3·32 fit an
@@ -386,29 +402,38 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
       }
       eps[2] = fx::narrow<PeRate>(up<57>(z_f_[2]) - W_f_[2][1] * theta_now.kappa, sat);  // W_f(3, 1) = 0
     }
-    Regressor ws = W_f_;
-    ws[2][1] = fx::narrow<PeRate>(conf.D_hat * W_f_[2][1], sat);
-    eps[2] = fx::narrow<PeRate>(conf.D_hat * eps[2], sat);
+    const Regressor& w = W_f_;
+    PeRate ws21{};  // D̂·W_f(3, 2): row 3 of W_f·S^(1/2)
+    if (((magnitude(w[2][1]) | magnitude(eps[2])) >> 28) == 0) {
+      // Both below 1 (rad/s): ×8 they fit Q31 exactly, and D̂ (Q29) times that is the Q28 high word.
+      using Scaled = fx::Fixed<31, u::One>;
+      ws21 = fx::mul_high<PeRate>(conf.D_hat, Scaled::from_raw(w[2][1].raw() * 8));
+      eps[2] = fx::mul_high<PeRate>(conf.D_hat, Scaled::from_raw(eps[2].raw() * 8));
+    } else {
+      ws21 = fx::narrow<PeRate>(conf.D_hat * w[2][1], sat);
+      eps[2] = fx::narrow<PeRate>(conf.D_hat * eps[2], sat);
+    }
     // m² = v_n² + Σ S_ii·|row i of W_f|² and g = W_fᵀ·S·ε, both exact at Q56 (±128).
     fx::Wide<56> m2 = v_n_squared_;
     std::array<fx::Wide<56>, 2> g{};
-    const bool bounded = all_below_2(ws, eps);
+    const bool bounded = all_below_2(w, ws21, eps);
     if (bounded) {
       // Every factor |raw| ≤ 2^29, so each product ≤ 2^58: m² ≤ 2^62 (v_n²) + 5·2^58 and |g_j| ≤ 3·2^58,
       // both below 2^63, so the sums are formed without overflow checks (same values).
       const auto p = [](PeRate a, PeRate b) { return raw_product(a, b); };
-      m2 = fx::Wide<56>::from_raw(v_n_squared_.raw() + p(ws[0][0], ws[0][0]) + p(ws[0][1], ws[0][1]) +
-                                  p(ws[1][0], ws[1][0]) + p(ws[1][1], ws[1][1]) + p(ws[2][1], ws[2][1]));
-      g[0] = fx::Wide<56>::from_raw(p(ws[0][0], eps[0]) + p(ws[1][0], eps[1]));
-      g[1] = fx::Wide<56>::from_raw(p(ws[0][1], eps[0]) + p(ws[1][1], eps[1]) + p(ws[2][1], eps[2]));
+      m2 = fx::Wide<56>::from_raw(v_n_squared_.raw() + p(w[0][0], w[0][0]) + p(w[0][1], w[0][1]) +
+                                  p(w[1][0], w[1][0]) + p(w[1][1], w[1][1]) + p(ws21, ws21));
+      g[0] = fx::Wide<56>::from_raw(p(w[0][0], eps[0]) + p(w[1][0], eps[1]));
+      g[1] = fx::Wide<56>::from_raw(p(w[0][1], eps[0]) + p(w[1][1], eps[1]) + p(ws21, eps[2]));
     } else {
-      for (std::size_t i = 0; i < 3; ++i) {
+      for (std::size_t i = 0; i < 2; ++i) {
         for (std::size_t j = 0; j < 2; ++j) {
-          if (i == 2 && j == 0) continue;  // zero
-          m2 = m2 + ws[i][j] * ws[i][j];
-          g[j] = g[j] + ws[i][j] * eps[i];
+          m2 = m2 + w[i][j] * w[i][j];
+          g[j] = g[j] + w[i][j] * eps[i];
         }
       }
+      m2 = m2 + ws21 * ws21;  // row 3: its first entry is zero
+      g[1] = g[1] + ws21 * eps[2];
       if (m2.overflow() || g[0].overflow() || g[1].overflow()) sat.note();  // far outside the envelope
     }
     // θ̂ ← θ̂_k + (T/τ)·g/m², with m² = mantissa·2^shift (raw) so that g/m² loses no precision.
@@ -418,7 +443,8 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
       inv_mantissa_ = inverse_mantissa(n.mantissa);
       mantissa_shift_ = n.shift;
     }
-    const StepGain gain = fx::narrow<StepGain>(step_gain_ * inv_mantissa_, sat);
+    const StepGain gain = step_gain_q33_.raw() != 0 ? fx::mul_high<StepGain>(step_gain_q33_, inv_mantissa_)
+                                                    : fx::narrow<StepGain>(step_gain_ * inv_mantissa_, sat);
     // g_j·2^-shift read at Q30 and then rounded to Q24, done as one shift by shift + 6 (one rounding).
     const int gshift = n.shift + 6;
     const bool word_shift = gshift >= 2 && gshift <= 32;

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <random>
 #include <tuple>
 
 #include "support.hpp"
@@ -264,6 +266,57 @@ TEST(PeRegressor, TurnRateEntrySaturatesBeyondItsFormat) {
     EXPECT_EQ(r[2][1], w > 0 ? PeRate::min() : PeRate::max()) << w;
     EXPECT_EQ(sat.count(), 1u) << w;
   }
+}
+
+// W_k as section 4b writes it, each entry one narrow of its exact product or sum (the plain form the
+// identifier's high-word and unchecked paths must reproduce bit for bit).
+Regressor plain_regressor(const Inputs& in, const Configuration& conf, const JointTrig& trig, const PlatformCommand& pc,
+                          PeInvParam inv_rho, PeInvParam inv_kappa, Saturation& sat) {
+  const Speed sv = fx::narrow<Speed>(pc.v_Pd * inv_rho, sat);
+  const Rate sw = fx::narrow<Rate>(pc.omega_Pd * inv_kappa, sat);
+  const Trig c = trig.e6.cos, s = trig.e6.sin;
+  const Length arm1 = fx::narrow<Length>(in.e2.wide().align<59>() + conf.y_hat * c - conf.x_hat * s, sat);
+  const Length arm2 = fx::narrow<Length>(-in.e1.wide().align<59>() - conf.y_hat * s - conf.x_hat * c, sat);
+  Regressor w;
+  w[0] = {fx::narrow<PeRate>(-(sv * c), sat), fx::narrow<PeRate>(sw * arm1, sat)};
+  w[1] = {fx::narrow<PeRate>(sv * s, sat), fx::narrow<PeRate>(sw * arm2, sat)};
+  w[2] = {PeRate::zero(), fx::narrow<PeRate>(-sw.wide(), sat)};
+  return w;
+}
+
+// Random tick values at every scale of their formats, on both sides of each shortcut's bound (|v_Pd| 2 m/s,
+// |ω_Pd| 8 rad/s, |sv| 2 m/s, |sw| 1 rad/s, |x̂|, |ŷ| 1 m): the regressor equals the plain form, saturations too.
+TEST(PeRegressor, HighWordEntriesEqualThePlainNarrows) {
+  std::mt19937_64 rng(7);
+  const auto any = [&rng](int max_shift) {
+    const auto raw = static_cast<std::int32_t>(static_cast<std::uint32_t>(rng()));
+    return raw >> static_cast<int>(rng() % static_cast<std::uint64_t>(max_shift + 1));
+  };
+  int fast = 0;
+  for (int i = 0; i < 200'000; ++i) {
+    Inputs in{};
+    in.e1 = SeamError::from_raw(any(31));
+    in.e2 = SeamError::from_raw(any(31));
+    Configuration conf{};
+    conf.x_hat = Length::from_raw(any(8));
+    conf.y_hat = Length::from_raw(any(8));
+    JointTrig trig{};
+    trig.e6 = fx::sincos(Angle::from_raw(any(2)));
+    const PlatformCommand pc{Speed::from_raw(any(12)), Rate::from_raw(any(12))};
+    const PeInvParam inv_rho = PeInvParam::from_raw(static_cast<std::int32_t>((1u << 29) + rng() % (3u << 29)));
+    const PeInvParam inv_kappa = PeInvParam::from_raw(static_cast<std::int32_t>((1u << 29) + rng() % (3u << 29)));
+    Saturation sat, plain_sat;
+    const Regressor w = pe_regressor(in, conf, trig, pc, inv_rho, inv_kappa, sat);
+    const Regressor p = plain_regressor(in, conf, trig, pc, inv_rho, inv_kappa, plain_sat);
+    for (std::size_t r = 0; r < 3; ++r) {
+      for (std::size_t c = 0; c < 2; ++c) ASSERT_EQ(w[r][c].raw(), p[r][c].raw()) << "draw " << i << " entry " << r << c;
+    }
+    ASSERT_EQ(sat.count(), plain_sat.count()) << "draw " << i;
+    fast += std::abs(to_double(pc.v_Pd)) < 1.0 && std::abs(to_double(pc.omega_Pd)) < 0.5 &&
+            std::abs(to_double(conf.x_hat)) < 1.0 && std::abs(to_double(conf.y_hat)) < 1.0;
+  }
+  EXPECT_GT(fast, 20'000);  // the shortcuts were taken often, and so were the plain paths
+  EXPECT_LT(fast, 180'000);
 }
 
 TEST(PeIdentifier, ProjectionClipsAndCounts) {

@@ -45,6 +45,7 @@ class PeIdentifier {
   FilterGain alpha_{}, one_minus_alpha_{};
   std::int32_t alpha2_ = 0;      // 2α at Q32 when α < 1/2, else 0 (filtered_by_difference)
   StepGain step_gain_{};         // T/τ
+  fx::Fixed<33, u::One> step_gain_q33_{};  // T/τ at Q33 when it fits (T/τ < 1/4), else 0
   InvPeriod inv_period_{};       // 1/T
   fx::Wide<56> v_n_squared_{};   // v_n² (m²/s²)
   PeParam lo_{}, hi_{};          // bounds of ρ̂, κ̂: 1/hi, 1/lo
