@@ -167,6 +167,15 @@ fx::Wide<F> plus_bounded(fx::Wide<F> a, fx::Wide<F> b) {
   return fx::Wide<F>::from_raw(a.raw() + b.raw(), a.overflow() || b.overflow());
 }
 
+// narrow<R>(w) for a w whose bound (shown where it is formed) keeps the rounded value inside R: the
+// same rounding (half up), without the range check.
+template <class R, int F>
+R rounded_in_range(fx::Wide<F> w) {
+  static_assert(F - R::kFrac >= 1 && F - R::kFrac <= 31);
+  constexpr int s = F - R::kFrac;
+  return R::from_raw(static_cast<std::int32_t>((w.raw() + (std::int64_t{1} << (s - 1))) >> s));
+}
+
 // −x at Q28: exact (x·4) for raw(x) in (−2^29, 2^29], where −x·4 fits an int32; otherwise narrow.
 PeRate negated_rate(Rate x, Saturation& sat) {
   if ((std::uint32_t{1} << 29) - static_cast<std::uint32_t>(x.raw()) < (std::uint32_t{1} << 30)) {
@@ -226,9 +235,9 @@ WMM_TICK_INLINE Regressor regressor_of(const Inputs& in, const Configuration& co
     // |x̂|, |ŷ| ≤ 2^29 lsb (1 m): |ŷ·c − x̂·s| ≤ 2^29·(2^31 + 32) and e1,2 at Q59 < 2^57, so the sum at Q59
     // stays below 2^61 − 2^29: no overflow, and its rounding to Q29 fits the int32 (no range check).
     const auto p = [](Length a, Trig b) { return raw_product(a, b); };
-    const auto q29 = [](std::int64_t q59) { return Length::from_raw(static_cast<std::int32_t>((q59 + (std::int64_t{1} << 29)) >> 30)); };
-    arm1 = q29(up<59>(in.e2).raw() + p(conf.y_hat, c) - p(conf.x_hat, s));
-    arm2 = q29(-up<59>(in.e1).raw() - p(conf.y_hat, s) - p(conf.x_hat, c));
+    using Q59 = fx::Wide<59>;
+    arm1 = rounded_in_range<Length>(Q59::from_raw(up<59>(in.e2).raw() + p(conf.y_hat, c) - p(conf.x_hat, s)));
+    arm2 = rounded_in_range<Length>(Q59::from_raw(-up<59>(in.e1).raw() - p(conf.y_hat, s) - p(conf.x_hat, c)));
   } else {
     arm1 = fx::narrow<Length>(up<59>(in.e2) + conf.y_hat * c - conf.x_hat * s, sat);
     arm2 = fx::narrow<Length>(-up<59>(in.e1) - conf.y_hat * s - conf.x_hat * c, sat);
@@ -266,7 +275,9 @@ void PeIdentifier::configure(const Config& cfg, Saturation& sat) {
   v_n_squared_ = cfg.pe.v_n * cfg.pe.v_n;  // Q56, exact
   lo_ = fx::reciprocal<PeParam>(cfg.pe.hi, sat);
   hi_ = fx::reciprocal<PeParam>(cfg.pe.lo, sat);
-  theta_below_2_ = hi_ < PeParam::from(2.0);  // θ̂ ∈ [1/hi, 1/lo] = [lo_, hi_] (reset: 1 < hi_)
+  theta_below_2_ = hi_ < PeParam::from(2.0);
+  acc_lo_ = fx::Wide<55>::from_raw(lo_.wide().align<55>().raw() - (std::int64_t{1} << 25));  // rounds to lo_ − 1 lsb below
+  acc_hi_ = fx::Wide<55>::from_raw(hi_.wide().align<55>().raw() + (std::int64_t{1} << 25));  // rounds to hi_ + 1 lsb from here  // θ̂ ∈ [1/hi, 1/lo] = [lo_, hi_] (reset: 1 < hi_)
   k_ = {cfg.k14[0], cfg.k14[1], cfg.k14[2]};
   initial_ = {cfg.initial.a1, cfg.initial.a2};
   reset();
@@ -327,18 +338,6 @@ void PeIdentifier::reset() {
   const fx::Wide<57> z2 = up<57>(de2 * inv_period_) + k_[1] * prev_e2_ + model(1);
   const fx::Wide<57> z3 = up<57>(de3 * inv_period_) + up<57>(k_[2] * prev_e3_) + w[2][1] * kappa;
   return {fx::narrow<PeRate>(z1, sat), fx::narrow<PeRate>(z2, sat), fx::narrow<PeRate>(z3, sat)};
-}
-
-bool PeIdentifier::project(PeParam& p) const {
-  if (p < lo_) {
-    p = lo_;
-    return true;
-  }
-  if (p > hi_) {
-    p = hi_;
-    return true;
-  }
-  return false;
 }
 
 [[gnu::always_inline]] inline void PeIdentifier::set_estimates(Saturation& sat) {
@@ -454,13 +453,18 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
       if (!(word_shift && shifted_small(g[j], gshift, ratio))) {
         ratio = fx::narrow<NormalisedGradient>(fx::Wide<24>::from_raw(shifted(g[j], gshift, sat).raw()), sat);
       }
-      // Q55 (±256): |θ̂ accumulator| < 2^57 (it rounds to a θ̂ in [lo_, hi_] ⊂ (1/4, 4), or is reset to
+      // Q55 (±256): |θ̂ accumulator| < 2^57 (it lies in [lo_, hi_]·2^26 ⊂ (1/4, 4), or is reset to
       // one) and |ratio·gain| ≤ 2^62, so the sum stays below 2^63 without a check.
-      theta_acc_[j] = fx::Wide<55>::from_raw(theta_acc_[j].raw() + (ratio * gain).raw());
-      next[j] = fx::narrow<PeParam>(theta_acc_[j], sat);
-      if (project(next[j])) {
-        theta_acc_[j] = fx::Wide<55>::from_raw(static_cast<std::int64_t>(next[j].raw()) * (std::int64_t{1} << 26));  // exact
+      const std::int64_t acc = theta_acc_[j].raw() + (ratio * gain).raw();
+      // Projection on the accumulator: below acc_lo_ it would round to less than lo_, from acc_hi_ on
+      // to more than hi_; in between its Q29 rounding lies in [lo_, hi_] and needs no range check.
+      if (acc < acc_lo_.raw() || acc >= acc_hi_.raw()) {
+        next[j] = acc < acc_lo_.raw() ? lo_ : hi_;
+        theta_acc_[j] = next[j].wide().align<55>();  // exact
         r.projected = true;
+      } else {
+        theta_acc_[j] = fx::Wide<55>::from_raw(acc);
+        next[j] = rounded_in_range<PeParam>(theta_acc_[j]);
       }
     }
     if (r.projected) ++projections_;

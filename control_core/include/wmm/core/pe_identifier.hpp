@@ -49,6 +49,7 @@ class PeIdentifier {
   InvPeriod inv_period_{};       // 1/T
   fx::Wide<56> v_n_squared_{};   // v_n² (m²/s²)
   PeParam lo_{}, hi_{};          // bounds of ρ̂, κ̂: 1/hi, 1/lo
+  fx::Wide<55> acc_lo_{}, acc_hi_{};  // the θ̂ accumulator's projection bounds (Q55, see update)
   std::array<Gain, 3> k_{};      // K = diag(k1, k2, k3)
   WheelParams initial_{};        // a1(0), a2(0)
   bool theta_below_2_ = false;   // hi_ < 2: every θ̂ component below 2 (raw < 2^30), for the bounded sums
@@ -73,7 +74,6 @@ class PeIdentifier {
   std::uint32_t projections_ = 0;
 
   [[nodiscard]] std::array<PeRate, 3> measured_regression(const Inputs& in, Saturation& sat) const;
-  [[nodiscard]] bool project(PeParam& p) const;
   void set_estimates(Saturation& sat);
   void set_wheel(Saturation& sat);  // â1, â2 from 1/ρ̂, 1/κ̂
 };
