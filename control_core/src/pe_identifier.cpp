@@ -387,14 +387,20 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
     // ε = z_f − W_f·θ̂_k; S = diag(1, 1, D̂²) is applied by scaling row 3 with D̂ (Q57, ±64).
     std::array<PeRate, 3> eps{};
     if (theta_below_2_) {
-      // |z_f·2^29| < 2^60 and each W_f·θ̂ < 2^31·2^30 (θ̂ < 2): |sum| < 2^60 + 2^62, no overflow checks.
+      // Each W_f·θ̂ < 2^31·2^30 (θ̂ < 2), so −W_f·θ̂ (Q57) sums without overflow checks; z_f is whole at
+      // Q28, so narrow(z_f − W_f·θ̂) = z_f + narrow(−W_f·θ̂), saturating where it would (the add), unless
+      // W_f·θ̂ alone leaves ±8: then the one narrow of the whole (|z_f·2^29| < 2^60, |sum| < 2^60 + 2^62).
       const auto p = [](PeRate a, PeParam b) { return raw_product(a, b); };
-      const auto zf = [this](std::size_t i) { return std::int64_t{z_f_[i].raw()} * (std::int64_t{1} << 29); };
+      const auto minus = [&sat](PeRate zf, std::int64_t model) {
+        Saturation beyond;
+        const PeRate m = fx::narrow<PeRate>(fx::Wide<57>::from_raw(-model), beyond);
+        if (beyond.any()) return fx::narrow<PeRate>(fx::Wide<57>::from_raw(up<57>(zf).raw() - model), sat);
+        return fx::add(zf, m, sat);
+      };
       for (std::size_t i = 0; i < 2; ++i) {
-        eps[i] = fx::narrow<PeRate>(
-            fx::Wide<57>::from_raw(zf(i) - p(W_f_[i][0], theta_now.rho) - p(W_f_[i][1], theta_now.kappa)), sat);
+        eps[i] = minus(z_f_[i], p(W_f_[i][0], theta_now.rho) + p(W_f_[i][1], theta_now.kappa));
       }
-      eps[2] = fx::narrow<PeRate>(fx::Wide<57>::from_raw(zf(2) - p(W_f_[2][1], theta_now.kappa)), sat);
+      eps[2] = minus(z_f_[2], p(W_f_[2][1], theta_now.kappa));
     } else {
       for (std::size_t i = 0; i < 2; ++i) {
         eps[i] = fx::narrow<PeRate>(up<57>(z_f_[i]) - W_f_[i][0] * theta_now.rho - W_f_[i][1] * theta_now.kappa, sat);
