@@ -51,6 +51,9 @@ class PeIdentifier {
   PeParam lo_{}, hi_{};          // bounds of ρ̂, κ̂: 1/hi, 1/lo
   fx::Wide<55> acc_lo_{}, acc_hi_{};  // the θ̂ accumulator's projection bounds (Q55, see update)
   std::array<Gain, 3> k_{};      // K = diag(k1, k2, k3)
+  using K3 = fx::Fixed<29, u::PerSecond>;  // k3 at Q29 (±4 1/s): k3·e3 at Q57 in one product
+  K3 k3_q29_{};                  // k3 when regression_bounded_, else 0
+  bool regression_bounded_ = false;  // measured_regression may take its unchecked sums
   WheelParams initial_{};        // a1(0), a2(0)
   bool theta_below_2_ = false;   // hi_ < 2: every θ̂ component below 2 (raw < 2^30), for the bounded sums
 
