@@ -236,8 +236,12 @@ WMM_TICK_INLINE Regressor regressor_of(const Inputs& in, const Configuration& co
     // stays below 2^61 − 2^29: no overflow, and its rounding to Q29 fits the int32 (no range check).
     const auto p = [](Length a, Trig b) { return raw_product(a, b); };
     using Q59 = fx::Wide<59>;
-    arm1 = rounded_in_range<Length>(Q59::from_raw(up<59>(in.e2).raw() + p(conf.y_hat, c) - p(conf.x_hat, s)));
-    arm2 = rounded_in_range<Length>(Q59::from_raw(-up<59>(in.e1).raw() - p(conf.y_hat, s) - p(conf.x_hat, c)));
+    // e·2^26 as one multiply-accumulate rather than a 64-bit shift (the asm hides the constant from GCC).
+    std::int32_t q26 = std::int32_t{1} << 26;
+    __asm__("" : "+r"(q26));
+    const Trig ms = Trig::from_raw(-s.raw()), mc = Trig::from_raw(-c.raw());  // |s|, |c| ≤ 2^30 + 16
+    arm1 = rounded_in_range<Length>(Q59::from_raw(std::int64_t{in.e2.raw()} * q26 + p(conf.y_hat, c) + p(conf.x_hat, ms)));
+    arm2 = rounded_in_range<Length>(Q59::from_raw(std::int64_t{in.e1.raw()} * -q26 + p(conf.y_hat, ms) + p(conf.x_hat, mc)));
   } else {
     arm1 = fx::narrow<Length>(up<59>(in.e2) + conf.y_hat * c - conf.x_hat * s, sat);
     arm2 = fx::narrow<Length>(-up<59>(in.e1) - conf.y_hat * s - conf.x_hat * c, sat);
