@@ -179,7 +179,9 @@ constexpr std::int32_t mul_hi_round(std::int32_t a, std::int32_t b) {
     return r;
   }
 #endif
-  return static_cast<std::int32_t>((std::int64_t{a} * std::int64_t{b} + (std::int64_t{1} << 31)) >> 32);
+  // (p + 2^31) >> 32 is the high word plus bit 31 of the low one: SMULL and one shifted ADD.
+  const std::int64_t p = std::int64_t{a} * std::int64_t{b};
+  return static_cast<std::int32_t>(static_cast<std::uint32_t>(p >> 32) + (static_cast<std::uint32_t>(p) >> 31));
 }
 // acc + round(a·b·2^-32), wrapping as int32 (callers rule overflow out). One SMMLAR on the M4.
 constexpr std::int32_t mul_hi_round_add(std::int32_t acc, std::int32_t a, std::int32_t b) {
