@@ -345,23 +345,22 @@ void PeIdentifier::reset() {
   return {fx::narrow<PeRate>(z1, sat), fx::narrow<PeRate>(z2, sat), fx::narrow<PeRate>(z3, sat)};
 }
 
-[[gnu::always_inline]] inline void PeIdentifier::set_estimates(Saturation& sat) {
-  // Usually one Newton step each from last tick's 1/ρ̂, 1/κ̂ (refine_inverse); otherwise both
-  // from one reciprocal: 1/(ρ̂κ̂) times κ̂ and ρ̂. With θ̂ in [1/hi, 1/lo] and 1/4 < lo < 1 < hi < 4
+[[gnu::always_inline]] inline void PeIdentifier::set_estimates(PeParams before, Saturation& sat) {
+  // A component that did not move keeps its 1/θ̂ and â (converged, or held by the projection: the
+  // usual case). Otherwise one Newton step from last tick's 1/θ̂ (refine_inverse), or, if that fails,
+  // both from one reciprocal: 1/(ρ̂κ̂) times κ̂ and ρ̂. With θ̂ in [1/hi, 1/lo] and 1/4 < lo < 1 < hi < 4
   // (validation), ρ̂κ̂ < 16 and 1/(ρ̂κ̂) < 16: both fit Q27 (±16).
-  if (!(refine_inverse(theta_.rho, inv_rho_) && refine_inverse(theta_.kappa, inv_kappa_))) {
+  bool new_rho = theta_.rho != before.rho, new_kappa = theta_.kappa != before.kappa;
+  if ((new_rho && !refine_inverse(theta_.rho, inv_rho_)) || (new_kappa && !refine_inverse(theta_.kappa, inv_kappa_))) {
     using Product = fx::Fixed<27, u::One>;  // ±16, 7.5e-9
     const Product p = fx::narrow<Product>(theta_.rho * theta_.kappa, sat);
     const Product inv_p = inverse_q27(p, sat);
     inv_rho_ = fx::narrow<PeInvParam>(theta_.kappa * inv_p, sat);
     inv_kappa_ = fx::narrow<PeInvParam>(theta_.rho * inv_p, sat);
+    new_rho = new_kappa = true;
   }
-  set_wheel(sat);
-}
-
-void PeIdentifier::set_wheel(Saturation& sat) {
-  wheel_.a1 = fx::narrow<InvLength>(initial_.a1 * inv_rho_, sat);
-  wheel_.a2 = fx::narrow<Ratio>(initial_.a2 * inv_kappa_, sat);
+  if (new_rho) wheel_.a1 = fx::narrow<InvLength>(initial_.a1 * inv_rho_, sat);
+  if (new_kappa) wheel_.a2 = fx::narrow<Ratio>(initial_.a2 * inv_kappa_, sat);
 }
 
 PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration& conf, const JointTrig& trig,
@@ -480,7 +479,7 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
     }
     if (r.projected) ++projections_;
     theta_ = {next[0], next[1]};
-    set_estimates(sat);
+    set_estimates(theta_now, sat);
   }
   // Memory for tick k+1: this tick's e, reference, W_k and θ̂_k (before the update).
   prev_e1_ = in.e1;

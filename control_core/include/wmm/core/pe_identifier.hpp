@@ -77,8 +77,7 @@ class PeIdentifier {
   std::uint32_t projections_ = 0;
 
   [[nodiscard]] std::array<PeRate, 3> measured_regression(const Inputs& in, Saturation& sat) const;
-  void set_estimates(Saturation& sat);
-  void set_wheel(Saturation& sat);  // â1, â2 from 1/ρ̂, 1/κ̂
+  void set_estimates(PeParams before, Saturation& sat);  // 1/θ̂ and â1, â2 for the new θ̂
 };
 
 }  // namespace wmm::core
