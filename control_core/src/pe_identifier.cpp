@@ -184,9 +184,9 @@ PeRate negated_rate(Rate x, Saturation& sat) {
   return fx::narrow<PeRate>(-x.wide(), sat);
 }
 
-// True when every entry of W_f·S (its zero (3, 1) aside; ws21 = D̂·W_f(3, 2)) and of S·ε lies in [−2, 2), i.e. |raw| ≤ 2^29:
+// True when every entry of W_f·S (its zero (3, 1) aside; ws21 = D̂·W_f(3, 2)) lies in [−2, 2), i.e. |raw| ≤ 2^29:
 // the OR of their magnitudes is below 2^29 exactly then.
-bool all_below_2(const Regressor& w, PeRate ws21, const std::array<PeRate, 3>& eps) {
+bool all_below_2(const Regressor& w, PeRate ws21) {
   std::uint32_t bits = 0;
   const auto add = [&bits](PeRate x) { bits |= magnitude(x); };
   add(w[0][0]);
@@ -194,9 +194,6 @@ bool all_below_2(const Regressor& w, PeRate ws21, const std::array<PeRate, 3>& e
   add(w[1][0]);
   add(w[1][1]);
   add(ws21);
-  add(eps[0]);
-  add(eps[1]);
-  add(eps[2]);
   return bits < (std::uint32_t{1} << 29);
 }
 
@@ -425,10 +422,10 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
     // m² = v_n² + Σ S_ii·|row i of W_f|² and g = W_fᵀ·S·ε, both exact at Q56 (±128).
     fx::Wide<56> m2 = v_n_squared_;
     std::array<fx::Wide<56>, 2> g{};
-    const bool bounded = all_below_2(w, ws21, eps);
+    const bool bounded = all_below_2(w, ws21);
     if (bounded) {
-      // Every factor |raw| ≤ 2^29, so each product ≤ 2^58: m² ≤ 2^62 (v_n²) + 5·2^58 and |g_j| ≤ 3·2^58,
-      // both below 2^63, so the sums are formed without overflow checks (same values).
+      // Every entry of W_f·S |raw| ≤ 2^29 and |ε| ≤ 2^31: m² ≤ 2^62 (v_n² < 64) + 5·2^58 and
+      // |g_j| ≤ 3·2^60, both below 2^63, so the sums are formed without overflow checks (same values).
       const auto p = [](PeRate a, PeRate b) { return raw_product(a, b); };
       m2 = fx::Wide<56>::from_raw(v_n_squared_.raw() + p(w[0][0], w[0][0]) + p(w[0][1], w[0][1]) +
                                   p(w[1][0], w[1][0]) + p(w[1][1], w[1][1]) + p(ws21, ws21));
