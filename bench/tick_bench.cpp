@@ -166,10 +166,12 @@ void print_real(Real r) {
 constexpr const char* kVariant = "fixed";
 #endif
 
-int run(WheelLaw law, const char* law_name) {
-  g_fd = wmm::rt::semihost_open(WMM_BENCH_INPUTS, 1);
+int run(WheelLaw law, const char* law_name, const char* inputs) {
+  g_fd = wmm::rt::semihost_open(inputs, 1);
   if (g_fd < 0) {
-    wmm::rt::semihost_puts("tick_bench: cannot open " WMM_BENCH_INPUTS "\n");
+    wmm::rt::semihost_puts("tick_bench: cannot open ");
+    wmm::rt::semihost_puts(inputs);
+    wmm::rt::semihost_puts("\n");
     return 2;
   }
   record::HeaderWords header{};
@@ -177,8 +179,12 @@ int run(WheelLaw law, const char* law_name) {
   record::ConfigWords cw{};
   Config config;
   if (!read_words(header.data(), header.size()) || !record::valid_header(header, ticks) ||
-      !read_words(cw.data(), cw.size()) || !record::decode(cw, config) || ticks > kMaxTicks) {
-    wmm::rt::semihost_puts("tick_bench: bad replay file\n");
+      !read_words(cw.data(), cw.size()) || !record::decode(cw, config)) {
+    wmm::rt::semihost_puts("tick_bench: not a replay file (docs/core.md \"Replay file\")\n");
+    return 3;
+  }
+  if (ticks > kMaxTicks) {
+    wmm::rt::semihost_puts("tick_bench: the recording has more than 8192 ticks (the image's limit)\n");
     return 3;
   }
   config.wheel_law = law;
@@ -263,22 +269,36 @@ int main() {
   g_out.text(" empty ");
   g_out.number(b - a);
   g_out.put('\n');
-  // Both laws unless the command line's last word (-semihosting-config ...,arg=LAW) names one:
-  // tools/profile-tick. Without args QEMU passes the kernel's path.
-  char cmdline[256] = {};
-  const char* last = cmdline;
+  // Options on the command line (-semihosting-config ...,arg=law=pe,arg=inputs=FILE): one law
+  // (tools/profile-tick), another recording (tools/bench --recording). Words without "=" (QEMU
+  // passes the kernel's path when there are no args) are ignored.
+  static char cmdline[512] = {};
+  const char* law = "";
+  const char* inputs = WMM_BENCH_INPUTS;
   if (wmm::rt::semihost_cmdline(cmdline, sizeof(cmdline)) > 0) {
-    for (const char* c = cmdline; *c != '\0'; ++c) {
-      if (*c == ' ') last = c + 1;
+    char* word = cmdline;
+    for (char* c = cmdline;; ++c) {
+      const bool end = *c == '\0';
+      if (*c == ' ' || end) {
+        *c = '\0';
+        if (std::strncmp(word, "law=", 4) == 0) law = word + 4;
+        if (std::strncmp(word, "inputs=", 7) == 0) inputs = word + 7;
+        word = c + 1;
+      }
+      if (end) break;
     }
   }
-  const bool only_pe = std::strcmp(last, "pe") == 0, only_paper = std::strcmp(last, "paper") == 0;
-  const bool want_pe = !only_paper, want_paper = !only_pe;
+  const bool want_paper = law[0] == '\0' || std::strcmp(law, "paper") == 0;
+  const bool want_pe = law[0] == '\0' || std::strcmp(law, "pe") == 0;
+  if (!want_paper && !want_pe) {
+    wmm::rt::semihost_puts("tick_bench: law= must be paper or pe\n");
+    return 2;
+  }
   if (want_paper) {
-    if (const int rc = run(WheelLaw::paper, "paper"); rc != 0) return rc;
+    if (const int rc = run(WheelLaw::paper, "paper", inputs); rc != 0) return rc;
   }
   if (want_pe) {
-    if (const int rc = run(WheelLaw::pe, "pe"); rc != 0) return rc;
+    if (const int rc = run(WheelLaw::pe, "pe", inputs); rc != 0) return rc;
   }
   g_out.text("stack ");
   g_out.number(wmm_rt_stack_used());
