@@ -177,7 +177,7 @@ R rounded_in_range(fx::Wide<F> w) {
 }
 
 // −x at Q28: exact (x·4) for raw(x) in (−2^29, 2^29], where −x·4 fits an int32; otherwise narrow.
-PeRate negated_rate(Rate x, Saturation& sat) {
+WMM_TICK_INLINE PeRate negated_rate(Rate x, Saturation& sat) {
   if ((std::uint32_t{1} << 29) - static_cast<std::uint32_t>(x.raw()) < (std::uint32_t{1} << 30)) {
     return PeRate::from_raw(-x.raw() * 4);
   }
@@ -281,8 +281,10 @@ void PeIdentifier::configure(const Config& cfg, Saturation& sat) {
   acc_hi_ = fx::Wide<55>::from_raw(hi_.wide().align<55>().raw() + (std::int64_t{1} << 25));  // rounds to hi_ + 1 lsb from here  // θ̂ ∈ [1/hi, 1/lo] = [lo_, hi_] (reset: 1 < hi_)
   k_ = {cfg.k14[0], cfg.k14[1], cfg.k14[2]};
   // z's sums go unchecked for θ̂ < 2, k1, k2 < 16/s and k3 < 2/s (measured_regression's bounds).
-  regression_bounded_ = theta_below_2_ && k_[0] < Gain::from(16.0) && k_[1] < Gain::from(16.0) && k_[2] < Gain::from(2.0);
+  regression_bounded_ = theta_below_2_ && k_[0] < Gain::from(16.0) && k_[1] < Gain::from(16.0) && k_[2] < Gain::from(2.0) &&
+                        inv_period_ < InvPeriod::from(128.0);  // 1/T at Q24 fits: T > 1/128 s
   k3_q29_ = K3::from_raw(regression_bounded_ ? k_[2].raw() * 32 : 0);  // exact; > 0 (validation)
+  inv_period_q24_ = InvPeriodQ24::from_raw(regression_bounded_ ? inv_period_.raw() * 16 : 0);  // exact
   initial_ = {cfg.initial.a1, cfg.initial.a2};
   reset();
 }
@@ -314,16 +316,16 @@ void PeIdentifier::reset() {
       !__builtin_sub_overflow(in.e2.raw(), prev_e2_.raw(), &d2) &&
       !__builtin_sub_overflow(in.e3.raw(), prev_e3_.raw(), &d3) &&
       (((magnitude(d1) | magnitude(d2)) >> 27) | (magnitude(d3) >> 22)) == 0) {
-    // Bounds on the raw sums (0 < 1/T ≤ 2^30 lsb by validation; by regression_bounded_ 0 < θ̂ < 2^30,
-    // k1,2 < 2^28 and k3 at Q29 < 2^30 lsb; |W|, |e| ≤ 2^31), with |Δe1,2| < 2^27 (1/64 m) and
-    // |Δe3| < 2^22 lsb (2^-6 rad, so Δe3 needs no wrap), Δe·16 and Δe3·512 fit an int32: rows 1, 2
-    // below 2^61 + 2^59 + 2·2^61, row 3 below 3·2^61, all below 2^63: the same sums without checks.
-    const std::int64_t inv_t = inv_period_.raw();
+    // Bounds on the raw sums (by regression_bounded_ 0 < θ̂ < 2^30, k1,2 < 2^28, k3 at Q29 < 2^30 and
+    // 1/T at Q24 < 2^31 lsb; |W|, |e| ≤ 2^31), with |Δe1,2| < 2^27 (1/64 m) and |Δe3| < 2^22 lsb
+    // (2^-6 rad, so Δe3 needs no wrap, and Δe3·32 fits an int32): rows 1, 2 below 2^58 + 2^59 +
+    // 2·2^61, row 3 below 2^58 + 2·2^61, all below 2^63: the same sums without overflow checks.
+    const std::int64_t inv_t = inv_period_q24_.raw();  // SeamError·(1/T at Q24) is Q57
     const auto row = [&](std::int32_t d, Gain k, SeamError e, std::size_t i) {
-      return fx::Wide<57>::from_raw(std::int64_t{static_cast<std::int32_t>(d * 16)} * inv_t + raw_product(k, e) + raw_product(w[i][0], rho) +
+      return fx::Wide<57>::from_raw(std::int64_t{d} * inv_t + raw_product(k, e) + raw_product(w[i][0], rho) +
                                     raw_product(w[i][1], kappa));
     };
-    const fx::Wide<57> z3 = fx::Wide<57>::from_raw(std::int64_t{static_cast<std::int32_t>(d3 * 512)} * inv_t +
+    const fx::Wide<57> z3 = fx::Wide<57>::from_raw(std::int64_t{static_cast<std::int32_t>(d3 * 32)} * inv_t +
                                                    raw_product(k3_q29_, prev_e3_) +
                                                    raw_product(w[2][1], kappa));
     return {fx::narrow<PeRate>(row(d1, k_[0], prev_e1_, 0), sat), fx::narrow<PeRate>(row(d2, k_[1], prev_e2_, 1), sat),

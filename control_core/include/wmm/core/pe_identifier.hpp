@@ -53,6 +53,8 @@ class PeIdentifier {
   std::array<Gain, 3> k_{};      // K = diag(k1, k2, k3)
   using K3 = fx::Fixed<29, u::PerSecond>;  // k3 at Q29 (±4 1/s): k3·e3 at Q57 in one product
   K3 k3_q29_{};                  // k3 when regression_bounded_, else 0
+  using InvPeriodQ24 = fx::Fixed<24, u::PerSecond>;  // 1/T at Q24 (±128 1/s): Δe·(1/T) at Q57 in one product
+  InvPeriodQ24 inv_period_q24_{};  // 1/T when regression_bounded_, else 0
   bool regression_bounded_ = false;  // measured_regression may take its unchecked sums
   WheelParams initial_{};        // a1(0), a2(0)
   bool theta_below_2_ = false;   // hi_ < 2: every θ̂ component below 2 (raw < 2^30), for the bounded sums
