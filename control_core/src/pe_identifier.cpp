@@ -184,19 +184,6 @@ WMM_TICK_INLINE PeRate negated_rate(Rate x, Saturation& sat) {
   return fx::narrow<PeRate>(-x.wide(), sat);
 }
 
-// True when every entry of W_f·S (its zero (3, 1) aside; ws21 = D̂·W_f(3, 2)) lies in [−2, 2), i.e. |raw| ≤ 2^29:
-// the OR of their magnitudes is below 2^29 exactly then.
-bool all_below_2(const Regressor& w, PeRate ws21) {
-  std::uint32_t bits = 0;
-  const auto add = [&bits](PeRate x) { bits |= magnitude(x); };
-  add(w[0][0]);
-  add(w[0][1]);
-  add(w[1][0]);
-  add(w[1][1]);
-  add(ws21);
-  return bits < (std::uint32_t{1} << 29);
-}
-
 }  // namespace
 
 FilterGain filter_gain(Gain lambda, Period period, Saturation& sat) {
@@ -389,7 +376,19 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
     }
     // ε = z_f − W_f·θ̂_k; S = diag(1, 1, D̂²) is applied by scaling row 3 with D̂ (Q57, ±64).
     std::array<PeRate, 3> eps{};
-    if (theta_below_2_) {
+    const Regressor& w = W_f_;
+    const std::uint32_t w_bits =
+        magnitude(w[0][0]) | magnitude(w[0][1]) | magnitude(w[1][0]) | magnitude(w[1][1]) | magnitude(w[2][1]);
+    if (w_bits < (std::uint32_t{1} << 28)) {
+      // |W_f| < 1: W_f·8 fits Q31 exactly and each W_f·θ̂ is its rounded Q28 high word (θ̂ at Q29); ε is
+      // z_f minus those, each subtraction saturating (counted): within 1 lsb of the whole sum rounded once.
+      using Scaled = fx::Fixed<31, u::One>;
+      const auto model = [](PeRate a, PeParam t) { return fx::mul_high<PeRate>(Scaled::from_raw(a.raw() * 8), t); };
+      for (std::size_t i = 0; i < 2; ++i) {
+        eps[i] = fx::sub(fx::sub(z_f_[i], model(w[i][0], theta_now.rho), sat), model(w[i][1], theta_now.kappa), sat);
+      }
+      eps[2] = fx::sub(z_f_[2], model(w[2][1], theta_now.kappa), sat);
+    } else if (theta_below_2_) {
       // Each W_f·θ̂ < 2^31·2^30 (θ̂ < 2), so −W_f·θ̂ (Q57) sums without overflow checks; z_f is whole at
       // Q28, so narrow(z_f − W_f·θ̂) = z_f + narrow(−W_f·θ̂), saturating where it would (the add), unless
       // W_f·θ̂ alone leaves ±8: then the one narrow of the whole (|z_f·2^29| < 2^60, |sum| < 2^60 + 2^62).
@@ -410,7 +409,6 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
       }
       eps[2] = fx::narrow<PeRate>(up<57>(z_f_[2]) - W_f_[2][1] * theta_now.kappa, sat);  // W_f(3, 1) = 0
     }
-    const Regressor& w = W_f_;
     PeRate ws21{};  // D̂·W_f(3, 2): row 3 of W_f·S^(1/2)
     if (((magnitude(w[2][1]) | magnitude(eps[2])) >> 28) == 0) {
       // Both below 1 (rad/s): ×8 they fit Q31 exactly, and D̂ (Q29) times that is the Q28 high word.
@@ -424,7 +422,8 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
     // m² = v_n² + Σ S_ii·|row i of W_f|² and g = W_fᵀ·S·ε, both exact at Q56 (±128).
     fx::Wide<56> m2 = v_n_squared_;
     std::array<fx::Wide<56>, 2> g{};
-    const bool bounded = all_below_2(w, ws21);
+    // Every entry of W_f·S within [−2, 2), i.e. |raw| ≤ 2^29: the OR of their magnitudes is below 2^29 then.
+    const bool bounded = (w_bits | magnitude(ws21)) < (std::uint32_t{1} << 29);
     if (bounded) {
       // Every entry of W_f·S |raw| ≤ 2^29 and |ε| ≤ 2^31: m² ≤ 2^62 (v_n² < 64) + 5·2^58 and
       // |g_j| ≤ 3·2^60, both below 2^63, so the sums are formed without overflow checks (same values).
