@@ -22,7 +22,8 @@ LinkUpdate link_adaptation(const std::array<LinkAccumulator, 3>& acc, const Inpu
   // Accumulators from outside are settled first (laws.hpp): one out of its format saturates, counted.
   std::array<LinkAccumulator, 3> settled = acc;
   for (LinkAccumulator& a : settled) (void)tick::settle<Length>(a, sat);
-  return tick::link_adaptation(settled, in, trig, platform, theta_dot, gains, rob, sat);
+  const tick::LinkStep r = tick::link_adaptation(settled, in, trig, platform, theta_dot, gains, rob, sat);
+  return LinkUpdate{settled, r.links, r.projected};
 }
 
 PaperWheelUpdate wheel_adaptation_paper(const WheelAccumulator& acc, const Configuration& conf,
@@ -30,7 +31,8 @@ PaperWheelUpdate wheel_adaptation_paper(const WheelAccumulator& acc, const Confi
   WheelAccumulator settled = acc;
   (void)tick::settle<InvLength>(settled.a1, sat);
   (void)tick::settle<Ratio>(settled.a2, sat);
-  return tick::wheel_adaptation_paper(settled, conf, platform, gains, sat);
+  const WheelParams params = tick::wheel_adaptation_paper(settled, conf, platform, gains, sat);
+  return PaperWheelUpdate{settled, params};
 }
 
 }  // namespace wmm::core

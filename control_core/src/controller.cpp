@@ -78,14 +78,13 @@ Outputs Controller::step(const Inputs& in) {
   }
 
   // Step 5: adaptation with this tick's values; the next tick sees the updated estimates.
-  const LinkUpdate links = tick::link_adaptation(link_acc_, in, trig, platform, rates, gains_, rob, sat);
+  const tick::LinkStep links = tick::link_adaptation(link_acc_, in, trig, platform, rates, gains_, rob, sat);
   if (links.projected) flags |= kFlagLinkProjected;
   switch (config_.wheel_law) {
     case WheelLaw::paper: {
-      const PaperWheelUpdate a = tick::wheel_adaptation_paper(wheel_acc_, conf, platform, gains_, sat);
-      wheel_acc_ = a.acc;
-      estimates_.a1 = a.params.a1;
-      estimates_.a2 = a.params.a2;
+      const WheelParams a = tick::wheel_adaptation_paper(wheel_acc_, conf, platform, gains_, sat);
+      estimates_.a1 = a.a1;
+      estimates_.a2 = a.a2;
       break;
     }
     case WheelLaw::pe: {
@@ -99,7 +98,6 @@ Outputs Controller::step(const Inputs& in) {
     case WheelLaw::frozen:
       break;
   }
-  link_acc_ = links.acc;
   estimates_.links = links.links;
 
   const std::uint32_t saturations = sat.count() + construction_saturations_;

@@ -19,8 +19,8 @@ using detail::up;
 // |raw(acc)| stays within the estimate's format shifted to G (see laws.hpp).
 template <class R, int G>
 WMM_TICK_INLINE R settle(fx::Wide<G>& acc, Saturation& sat) {
-  const R r = fx::narrow<R>(acc, sat);
-  if ((r.raw() ^ (r.raw() >> 31)) == INT32_MAX) acc = up<G>(r);  // r is R::min() or R::max()
+  R r;
+  if (fx::narrow_to(acc, r, sat)) acc = up<G>(r);
   return r;
 }
 // |raw| of such an accumulator at G: the estimate's format plus the half lsb that rounds into it.
@@ -33,9 +33,14 @@ WMM_TICK_INLINE fx::Wide<G> integrate(fx::Wide<G> acc, fx::Fixed<Fa, Ua> a, fx::
   return (fx::Exact<G, kSettledRaw<R, G>>::from_raw(acc.raw()) + exact<G>(a, b)).wide();
 }
 
-WMM_TICK_INLINE LinkUpdate link_adaptation(const std::array<LinkAccumulator, 3>& acc, const Inputs& in, const JointTrig& trig,
-                           const PlatformCommand& platform, const std::array<Rate, 3>& theta_dot,
-                           const DerivedGains& gains, const Robustness& rob, Saturation& sat) {
+// The rounded estimates of a law whose accumulators step() updates in place (no copies of them).
+struct LinkStep {
+  std::array<Length, 3> links;
+  bool projected;
+};
+WMM_TICK_INLINE LinkStep link_adaptation(std::array<LinkAccumulator, 3>& acc, const Inputs& in, const JointTrig& trig,
+                                         const PlatformCommand& platform, const std::array<Rate, 3>& theta_dot,
+                                         const DerivedGains& gains, const Robustness& rob, Saturation& sat) {
   // Ωi: platform turn rate plus the joint rates up to link i.
   // A saturating chain in 32 bits: each Ωi is the previous one plus θ̇i, saturated and counted.
   const Rate o1 = fx::add(platform.omega_Pd, theta_dot[0], sat);
@@ -53,33 +58,33 @@ WMM_TICK_INLINE LinkUpdate link_adaptation(const std::array<LinkAccumulator, 3>&
     const SeamRate drive = fx::narrow<SeamRate>(omega[i] * seam[i], sat);  // Q59
     return integrate<Length>(acc[i], gains.link_step[i], drive);
   };
-  std::array<LinkAccumulator, 3> next = {step(0), step(1), step(2)};
-  std::array<Length, 3> links = {settle<Length>(next[0], sat), settle<Length>(next[1], sat),
-                                 settle<Length>(next[2], sat)};
+  acc = {step(0), step(1), step(2)};
+  std::array<Length, 3> links = {settle<Length>(acc[0], sat), settle<Length>(acc[1], sat),
+                                 settle<Length>(acc[2], sat)};
   bool projected = false;
   if (rob.project_links) {
     for (std::size_t i = 0; i < 3; ++i) {
       if (links[i] < rob.link_min || links[i] > rob.link_max) {
         links[i] = (links[i] < rob.link_min) ? rob.link_min : rob.link_max;
-        next[i] = up<59>(links[i]);
+        acc[i] = up<59>(links[i]);
         projected = true;
       }
     }
   }
-  return LinkUpdate{next, links, projected};
+  return LinkStep{links, projected};
 }
 
-WMM_TICK_INLINE PaperWheelUpdate wheel_adaptation_paper(const WheelAccumulator& acc, const Configuration& conf,
-                                        const PlatformCommand& platform, const DerivedGains& gains, Saturation& sat) {
+WMM_TICK_INLINE WheelParams wheel_adaptation_paper(WheelAccumulator& acc, const Configuration& conf,
+                                                   const PlatformCommand& platform, const DerivedGains& gains,
+                                                   Saturation& sat) {
   // â1 ← â1 + T·γP1·e4·v_Pd (WheelStepGain·SpeedProduct is Q50).
   const SpeedProduct e4v = fx::narrow<SpeedProduct>(conf.e4 * platform.v_Pd, sat);
-  fx::Wide<50> a1 = integrate<InvLength>(acc.a1, gains.a1_step, e4v);
+  acc.a1 = integrate<InvLength>(acc.a1, gains.a1_step, e4v);
   // â2 ← â2 + T·γP2·ω_Pd·(e6 − e4·D̂); the e6 − e4·D̂ mix is the paper's (section 4b note).
   const MixedError mix = fx::narrow<MixedError>((exact<58>(conf.e6) - exact<58>(conf.e4, conf.D_hat)).wide(), sat);
   const MixedRate rate = fx::narrow<MixedRate>(platform.omega_Pd * mix, sat);
-  fx::Wide<52> a2 = integrate<Ratio>(acc.a2, gains.a2_step, rate);  // TurnStepGain·MixedRate is Q52
-  const WheelParams params = {settle<InvLength>(a1, sat), settle<Ratio>(a2, sat)};
-  return PaperWheelUpdate{{a1, a2}, params};
+  acc.a2 = integrate<Ratio>(acc.a2, gains.a2_step, rate);  // TurnStepGain·MixedRate is Q52
+  return {settle<InvLength>(acc.a1, sat), settle<Ratio>(acc.a2, sat)};
 }
 
 }  // namespace wmm::core::tick

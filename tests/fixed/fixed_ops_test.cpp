@@ -37,6 +37,14 @@ void check_narrow(std::int64_t raw) {
   const Narrowed ref = narrow_reference(raw, F - G);
   ASSERT_EQ(r.raw(), ref.raw) << "narrow Q" << F << "→Q" << G << " of " << raw;
   ASSERT_EQ(sat.count(), ref.saturated ? 1u : 0u) << "narrow Q" << F << "→Q" << G << " of " << raw;
+  if constexpr (F - G >= 1 && F - G <= 31) {  // narrow_to: the same value and count, and says so
+    Saturation sat_to;
+    Fixed<G> r_to;
+    const bool saturated = narrow_to(Wide<F>::from_raw(raw), r_to, sat_to);
+    ASSERT_EQ(r_to.raw(), ref.raw) << "narrow_to Q" << F << "→Q" << G << " of " << raw;
+    ASSERT_EQ(saturated, ref.saturated) << "narrow_to Q" << F << "→Q" << G << " of " << raw;
+    ASSERT_EQ(sat_to.count(), sat.count()) << "narrow_to Q" << F << "→Q" << G << " of " << raw;
+  }
 }
 
 template <int F, int G>
@@ -66,6 +74,14 @@ TEST(Narrow, RoundsHalfUpAndSaturates) {
   narrow_suite<60, 29>();
   narrow_suite<62, 0>();
   narrow_suite<33, 1>();
+}
+
+TEST(Narrow, ToReportsAnOverflowedWideAsSaturated) {
+  Saturation sat;
+  Fixed<29> r;
+  EXPECT_TRUE(narrow_to(Wide<59>::from_raw(5, true), r, sat));
+  EXPECT_EQ(r, Fixed<29>::max());
+  EXPECT_EQ(sat.count(), 1u);
 }
 
 TEST(Narrow, TiesGoTowardsPlusInfinity) {

@@ -231,6 +231,19 @@ template <class R, int F>
   }
 }
 
+// narrow<R>(w, sat) into r, and whether it saturated (for callers that must react to it, e.g. an
+// accumulator held at its estimate's bound): the in-range path is narrow()'s, the other calls it.
+template <class R, int F>
+[[nodiscard]] constexpr bool narrow_to(Wide<F> w, R& r, Saturation& sat) {
+  static_assert(F - R::kFrac >= 1 && F - R::kFrac <= 31, "narrow_to rounds off 1..31 fraction bits");
+  constexpr int s = F - R::kFrac;
+  const auto t = static_cast<std::int64_t>(static_cast<std::uint64_t>(w.raw()) + (std::uint64_t{1} << (s - 1)));
+  const std::int64_t q = t >> s;
+  const bool saturated = w.overflow() || static_cast<std::int64_t>(static_cast<std::int32_t>(q)) != q;
+  r = saturated ? narrow<R>(w, sat) : R::from_raw(static_cast<std::int32_t>(q));
+  return saturated;
+}
+
 // a + b and a − b in their own format, as narrow(a + b) would give them (saturating towards
 // the sign of the exact result, counted) in 32-bit operations.
 template <int F, class U>
