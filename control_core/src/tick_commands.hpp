@@ -46,17 +46,17 @@ WMM_TICK_INLINE PlatformCommand platform_law(const TorchCommand& torch, const Co
 
 WMM_TICK_INLINE ArmTarget arm_target(const TorchCommand& torch, const PlatformCommand& platform,
                                      const Configuration& conf, const JointTrig& trig, Saturation& sat) {
-  // Rot(θ1+θ2+θ3 − π/2) = Rot(e6); Q55 (±256 m/s): Rate·Length is Q55, Trig·Speed (Q58) is floored to it.
+  // Rot(θ1+θ2+θ3 − π/2) = Rot(e6); Q55 (±256 m/s): Rate·Length is Q55; each Trig·Speed pair is summed
+  // at Q58 (|sum| < 2^63) and floored to it once: one 64-bit shift instead of two.
   const Trig c = trig.e6.cos, s = trig.e6.sin;
   ArmTarget a;
-  a.x_dot = fx::narrow<Speed>((exact<55, kTrigRaw>(c, torch.u) - exact<55, kTrigRaw>(s, torch.w) -
-                               exact<55>(platform.v_Pd) + exact<55>(platform.omega_Pd, conf.y_hat))
+  const auto tv = [](Trig t, Speed v) { return exact<58, kTrigRaw>(t, v); };
+  a.x_dot = fx::narrow<Speed>(((tv(c, torch.u) - tv(s, torch.w)).coarser<3>() - exact<55>(platform.v_Pd) +
+                               exact<55>(platform.omega_Pd, conf.y_hat))
                                   .wide(),
                               sat);
-  a.y_dot = fx::narrow<Speed>((exact<55, kTrigRaw>(s, torch.u) + exact<55, kTrigRaw>(c, torch.w) -
-                               exact<55>(platform.omega_Pd, conf.x_hat))
-                                  .wide(),
-                              sat);
+  a.y_dot = fx::narrow<Speed>(
+      ((tv(s, torch.u) + tv(c, torch.w)).coarser<3>() - exact<55>(platform.omega_Pd, conf.x_hat)).wide(), sat);
   a.phi_dot = fx::sub(torch.omega_E, platform.omega_Pd, sat);
   return a;
 }

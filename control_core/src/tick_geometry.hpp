@@ -73,13 +73,14 @@ WMM_TICK_INLINE JointRates joint_rates(const JointTrig& trig, const std::array<L
   // θ̇1 + θ̇2 whose determinant is L̂1·L̂2·sin θ2:
   //   θ̇1 = (ẋ c12 + ẏ s12 + L̂3 s3·φ̇) / (L̂1 sin θ2),
   //   θ̇1 + θ̇2 = −(ẋ c1 + ẏ s1 + L̂3 s23·φ̇) / (L̂2 sin θ2).
-  // Numerators at Q55 (±256 m/s; Length·Rate is Q55, Speed·Trig (Q58) floored to it), denominators
-  // Length·Trig at Q59, exact; each quotient is formed at Rate's Q26 from their normalised mantissas.
+  // Numerators at Q55 (±256 m/s; Length·Rate is Q55, the Speed·Trig pair summed at Q58 and floored
+  // to it once), denominators Length·Trig at Q59, exact; each quotient is formed at Rate's Q26 from
+  // their normalised mantissas.
   const Length l3s3 = fx::narrow<Length>(L[2] * trig.t3.sin, sat);
   const Length l3s23 = fx::narrow<Length>(L[2] * trig.t23.sin, sat);
-  const auto st = [](Speed v, Trig c) { return exact<55, kAnyRaw, kTrigRaw>(v, c); };
-  const auto n1 = st(t.x_dot, trig.t12.cos) + st(t.y_dot, trig.t12.sin) + exact<55>(l3s3, t.phi_dot);
-  const auto n2 = st(t.x_dot, trig.t1.cos) + st(t.y_dot, trig.t1.sin) + exact<55>(l3s23, t.phi_dot);
+  const auto st = [](Speed v, Trig c) { return exact<58, kAnyRaw, kTrigRaw>(v, c); };
+  const auto n1 = (st(t.x_dot, trig.t12.cos) + st(t.y_dot, trig.t12.sin)).coarser<3>() + exact<55>(l3s3, t.phi_dot);
+  const auto n2 = (st(t.x_dot, trig.t1.cos) + st(t.y_dot, trig.t1.sin)).coarser<3>() + exact<55>(l3s23, t.phi_dot);
   const fx::Wide<26> q1 = fx::quotient<26>(n1.wide(), L[0] * s2);             // θ̇1
   const fx::Wide<26> q12 = fx::quotient<26>(n2.wide(), L[1] * negated(s2));  // θ̇1 + θ̇2
   const Rate r1 = fx::narrow<Rate>(q1, sat);
