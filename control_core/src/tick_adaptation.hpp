@@ -35,8 +35,8 @@ WMM_TICK_INLINE fx::Wide<G> integrate(fx::Wide<G> acc, fx::Fixed<Fa, Ua> a, fx::
 
 // The rounded estimates of a law whose accumulators step() updates in place (no copies of them).
 struct LinkStep {
-  std::array<Length, 3> links;
-  bool projected;
+  std::array<Length, 3> links{};
+  bool projected = false;
 };
 WMM_TICK_INLINE LinkStep link_adaptation(std::array<LinkAccumulator, 3>& acc, const Inputs& in, const JointTrig& trig,
                                          const PlatformCommand& platform, const std::array<Rate, 3>& theta_dot,
@@ -55,7 +55,7 @@ WMM_TICK_INLINE LinkStep link_adaptation(std::array<LinkAccumulator, 3>& acc, co
   };
   // Q59 (±16 m): LinkStepGain·SeamRate is Q59. Aggregates built whole (no zero-fill first).
   const auto step = [&](std::size_t i) {
-    const SeamRate drive = fx::narrow<SeamRate>(omega[i] * seam[i], sat);  // Q59
+    const SeamRate drive = fx::mul_narrow<SeamRate>(seam[i], omega[i], sat);  // one high word below 1/64 m
     return integrate<Length>(acc[i], gains.link_step[i], drive);
   };
   acc = {step(0), step(1), step(2)};
@@ -78,11 +78,11 @@ WMM_TICK_INLINE WheelParams wheel_adaptation_paper(WheelAccumulator& acc, const 
                                                    const PlatformCommand& platform, const DerivedGains& gains,
                                                    Saturation& sat) {
   // â1 ← â1 + T·γP1·e4·v_Pd (WheelStepGain·SpeedProduct is Q50).
-  const SpeedProduct e4v = fx::narrow<SpeedProduct>(conf.e4 * platform.v_Pd, sat);
+  const SpeedProduct e4v = fx::mul_narrow<SpeedProduct>(conf.e4, platform.v_Pd, sat);  // one high word below 1/8 m
   acc.a1 = integrate<InvLength>(acc.a1, gains.a1_step, e4v);
   // â2 ← â2 + T·γP2·ω_Pd·(e6 − e4·D̂); the e6 − e4·D̂ mix is the paper's (section 4b note).
   const MixedError mix = fx::narrow<MixedError>((exact<58>(conf.e6) - exact<58>(conf.e4, conf.D_hat)).wide(), sat);
-  const MixedRate rate = fx::narrow<MixedRate>(platform.omega_Pd * mix, sat);
+  const MixedRate rate = fx::mul_narrow<MixedRate>(platform.omega_Pd, mix, sat);  // one high word below 8 rad/s
   acc.a2 = integrate<Ratio>(acc.a2, gains.a2_step, rate);  // TurnStepGain·MixedRate is Q52
   return {settle<InvLength>(acc.a1, sat), settle<Ratio>(acc.a2, sat)};
 }

@@ -76,8 +76,8 @@ WMM_TICK_INLINE JointRates joint_rates(const JointTrig& trig, const std::array<L
   // Numerators at Q55 (±256 m/s; Length·Rate is Q55, the Speed·Trig pair summed at Q58 and floored
   // to it once), denominators Length·Trig at Q59, exact; each quotient is formed at Rate's Q26 from
   // their normalised mantissas.
-  const Length l3s3 = fx::narrow<Length>(L[2] * trig.t3.sin, sat);
-  const Length l3s23 = fx::narrow<Length>(L[2] * trig.t23.sin, sat);
+  const Length l3s3 = fx::mul_narrow<Length>(L[2], trig.t3.sin, sat);  // one high word for L̂3 below 1 m
+  const Length l3s23 = fx::mul_narrow<Length>(L[2], trig.t23.sin, sat);
   const auto st = [](Speed v, Trig c) { return exact<58, kAnyRaw, kTrigRaw>(v, c); };
   const auto n1 = (st(t.x_dot, trig.t12.cos) + st(t.y_dot, trig.t12.sin)).coarser<3>() + exact<55>(l3s3, t.phi_dot);
   const auto n2 = (st(t.x_dot, trig.t1.cos) + st(t.y_dot, trig.t1.sin)).coarser<3>() + exact<55>(l3s23, t.phi_dot);

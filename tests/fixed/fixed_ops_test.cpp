@@ -187,6 +187,33 @@ TEST(MulHigh, IsNarrowOfTheProductAndNeverSaturates) {
   }
 }
 
+// mul_narrow<R>(a, b) against narrow<R>(a * b): value and count, with a on both sides of the
+// pre-scaling bound 2^(31−k) (k = 32 − s) and at any scale, s = Fa + Fb − R's format.
+template <int R, int A, int B>
+void mul_narrow_suite() {
+  constexpr int k = 32 - (A + B - R);
+  const std::int32_t bound = std::int32_t{1} << (31 - k);
+  const std::int32_t edges[] = {0, 1, -1, bound - 1, -bound, bound, -bound - 1, INT32_MAX, INT32_MIN};
+  Rng rng(R * 10000 + A * 100 + B);
+  for (int i = 0; i < 200'000; ++i) {
+    const std::int32_t a = i < 900 ? edges[i % 9] : rng.i32_any_scale();
+    const std::int32_t b = i < 900 ? (i / 9 % 2 ? INT32_MIN : INT32_MAX) >> (i / 18 % 50 % 32) : rng.i32_any_scale();
+    Saturation s1, s2;
+    const auto fa = Fixed<A>::from_raw(a);
+    const auto fb = Fixed<B>::from_raw(b);
+    ASSERT_EQ((mul_narrow<Fixed<R>>(fa, fb, s1).raw()), (narrow<Fixed<R>>(fa * fb, s2).raw())) << a << " * " << b;
+    ASSERT_EQ(s1.count(), s2.count()) << a << " * " << b;
+  }
+}
+
+TEST(MulNarrow, IsNarrowOfTheProduct) {
+  mul_narrow_suite<29, 29, 30>();  // k = 2 (Length·Trig → Length)
+  mul_narrow_suite<31, 33, 26>();  // k = 4 (SeamError·Rate → SeamRate)
+  mul_narrow_suite<30, 29, 28>();  // k = 5
+  mul_narrow_suite<0, 31, 0>();    // k = 1
+  mul_narrow_suite<31, 31, 31>();  // k = 31
+}
+
 // round(a·2^s / b), ties away from zero, saturating (div's documented rule).
 Narrowed div_reference(std::int32_t a, std::int32_t b, int s) {
   if (b == 0) return {a < 0 ? INT32_MIN : INT32_MAX, true};

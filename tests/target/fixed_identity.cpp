@@ -185,6 +185,16 @@ int main() {
       d.add(b, detail::mul_hi_round_add(c, a, b));
     }
   }
+  {
+    Digest d(out, "mul_narrow");  // SMMULR below the pre-scaling bound on the M4, narrow elsewhere
+    for (int i = 0; i < kPoints; ++i) {
+      const std::int32_t a = rng.any_scale(), b = rng.any_scale();
+      Saturation sat;
+      d.add(a, mul_narrow<Fixed<29>>(Fixed<29>::from_raw(a), Fixed<30>::from_raw(b), sat).raw());
+      d.add(b, mul_narrow<Fixed<31>>(Fixed<33>::from_raw(a), Fixed<26>::from_raw(b), sat).raw());
+      d.add(a ^ b, static_cast<std::int32_t>(sat.count()));
+    }
+  }
   out.str("end of vectors").endl();
   return 0;
 }

@@ -283,6 +283,22 @@ template <class R, int Fa, class Ua, int Fb, class Ub>
   return narrow<R>(a * b, sat);
 }
 
+// narrow<R>(a * b, sat), the same value and count; when |a| < 2^(31−k), k = 32 − (Fa + Fb − R's
+// format), a·2^k is exact and the product's rounded high word is the result (cannot saturate):
+// SMMULR on the M4 after a range test, instead of a 64-bit round, shift and range check. An ARM core
+// without SMMULR (the M3) gains nothing by it and takes narrow() directly.
+template <class R, int Fa, class Ua, int Fb, class Ub>
+[[nodiscard]] constexpr R mul_narrow(Fixed<Fa, Ua> a, Fixed<Fb, Ub> b, Saturation& sat) {
+  constexpr int k = 32 - (Fa + Fb - R::kFrac);
+  static_assert(k >= 1 && k <= 31, "mul_narrow rounds off 1..31 fraction bits");
+#if !defined(__arm__) || defined(__ARM_FEATURE_DSP)
+  constexpr std::uint32_t half = std::uint32_t{1} << (31 - k);
+  const auto ua = static_cast<std::uint32_t>(a.raw());
+  if (ua + half < 2u * half) return R::from_raw(detail::mul_hi_round(static_cast<std::int32_t>(ua << k), b.raw()));
+#endif
+  return narrow<R>(a * b, sat);
+}
+
 // Quotient a/b rounded to nearest in the format of R. Division by zero saturates (counted).
 // Needs R::kFrac - Fa + Fb in [0, 31] so that the shifted dividend fits an int64.
 template <class R, int Fa, class Ua, int Fb, class Ub>

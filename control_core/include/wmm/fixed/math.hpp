@@ -111,7 +111,8 @@ inline std::uint64_t reciprocal_q64(std::uint32_t m) {
   const std::int64_t e1 = (std::int64_t{1} << 62) - static_cast<std::int64_t>(std::uint64_t{m} * y1u);  // Q62, 0 <= e1 < 2^45
   const auto e1_q40 = static_cast<std::uint32_t>(e1 >> 22);
   // Both factors are non-negative 32-bit words, so the product is one UMULL (not a 64×32 multiply).
-  const std::int64_t y2 = (y1 << 2) + static_cast<std::int64_t>((std::uint64_t{y1u} * e1_q40) >> 38);  // Q32
+  const std::uint64_t y1e1 = static_cast<std::uint64_t>(y1u) * e1_q40;
+  const std::int64_t y2 = (y1 << 2) + static_cast<std::int64_t>(y1e1 >> 38);  // Q32
   return static_cast<std::uint64_t>(y2);
 }
 
