@@ -38,7 +38,17 @@ WMM_TICK_INLINE JointTrig joint_trig(const std::array<Angle, 3>& theta) {
   t.t12 = angle_sum(t.t1, t.t2);
   t.t23 = angle_sum(t.t2, t.t3);
   t.t123 = angle_sum(t.t12, t.t3);
-  t.e6_angle = fx::wrap_angle((exact<28>(theta[0]) + exact<28>(theta[1]) + exact<28>(theta[2]) - exact<28>(kHalfPi)).wide());
+  // In 32 bits when no step overflows and the sum is already in (−π, π] (wrap_angle returns it as is).
+  constexpr auto kPi = static_cast<std::uint32_t>(fx::detail::pi_raw(Angle::kFrac));
+  std::int32_t e6 = 0;
+  if (!__builtin_add_overflow(theta[0].raw(), theta[1].raw(), &e6) &&
+      !__builtin_add_overflow(e6, theta[2].raw(), &e6) && !__builtin_sub_overflow(e6, kHalfPi.raw(), &e6) &&
+      static_cast<std::uint32_t>(e6) + (kPi - 1u) < 2u * kPi) {
+    t.e6_angle = Angle::from_raw(e6);
+  } else {
+    const auto sum = exact<28>(theta[0]) + exact<28>(theta[1]) + exact<28>(theta[2]) - exact<28>(kHalfPi);
+    t.e6_angle = fx::wrap_angle(sum.wide());
+  }
   // e6 = θ1+θ2+θ3 − π/2 (mod 2π): sin e6 = −c123, cos e6 = s123.
   t.e6.sin = negated(t.t123.cos);
   t.e6.cos = t.t123.sin;
