@@ -91,10 +91,8 @@ WMM_TICK_INLINE JointRates joint_rates(const JointTrig& trig, const std::array<L
   const auto st = [](Speed v, Trig c) { return exact<58, kAnyRaw, kTrigRaw>(v, c); };
   const auto n1 = (st(t.x_dot, trig.t12.cos) + st(t.y_dot, trig.t12.sin)).coarser<3>() + exact<55>(l3s3, t.phi_dot);
   const auto n2 = (st(t.x_dot, trig.t1.cos) + st(t.y_dot, trig.t1.sin)).coarser<3>() + exact<55>(l3s23, t.phi_dot);
-  const fx::Wide<26> q1 = fx::quotient<26>(n1.wide(), L[0] * s2);             // θ̇1
-  const fx::Wide<26> q12 = fx::quotient<26>(n2.wide(), L[1] * negated(s2));  // θ̇1 + θ̇2
-  const Rate r1 = fx::narrow<Rate>(q1, sat);
-  const Rate r12 = fx::narrow<Rate>(q12, sat);
+  const Rate r1 = fx::quotient_narrow<Rate>(n1.wide(), L[0] * s2, sat);             // θ̇1
+  const Rate r12 = fx::quotient_narrow<Rate>(n2.wide(), L[1] * negated(s2), sat);  // θ̇1 + θ̇2
   // θ̇2 and θ̇3 from the rounded θ̇1 and θ̇1 + θ̇2: the three rates sum to φ̇ exactly (Ĵ row 3).
   return {{r1, fx::sub(r12, r1, sat), fx::sub(t.phi_dot, r12, sat)}, guarded};
 }

@@ -133,15 +133,16 @@ inline Top32 top32(std::uint64_t u) {
 }
 // ≈ n·2^k / d (any int64 n, d; k in [0, 62]) from 32-bit mantissas of n and d and one
 // reciprocal_q64: relative error below 2^-29, then rounded to nearest (half away from zero).
-// d = 0, or a quotient of about 2^60 or more in magnitude, sets `overflow` and gives
-// ±INT64_MAX (sign of n·d; + for 0/0).
-inline std::int64_t quotient_raw(std::int64_t n, std::int64_t d, int k, bool& overflow) {
+// As a magnitude and the sign of n·d (not negative for n = 0); d = 0, or a quotient of about 2^60
+// or more, sets `overflow` with magnitude INT64_MAX (sign of n for d = 0: + for 0/0).
+struct QuotientMagnitude {
+  std::uint64_t q;
+  bool negative, overflow;
+};
+inline QuotientMagnitude quotient_magnitude(std::int64_t n, std::int64_t d, int k) {
   const bool negative = (n < 0) != (d < 0);
-  if (d == 0) {
-    overflow = true;
-    return n < 0 ? -INT64_MAX : INT64_MAX;
-  }
-  if (n == 0) return 0;
+  if (d == 0) return {INT64_MAX, n < 0, true};
+  if (n == 0) return {0, false, false};
   // Mantissas in [2^31, 2^32), truncated: |n| = a·2^(32-zn)·(1 + ε), ε in [0, 2^-31), same for |d|.
   const Top32 a = top32(n < 0 ? 0u - static_cast<std::uint64_t>(n) : static_cast<std::uint64_t>(n));
   const Top32 m = top32(d < 0 ? 0u - static_cast<std::uint64_t>(d) : static_cast<std::uint64_t>(d));
@@ -163,13 +164,16 @@ inline std::int64_t quotient_raw(std::int64_t n, std::int64_t d, int k, bool& ov
   } else if (e == 1) {
     q = (r + 1u) >> 1;
   } else {
-    if (e < -29) {  // r·2^-e >= 2^31·2^30: far beyond any format G
-      overflow = true;
-      return negative ? -INT64_MAX : INT64_MAX;
-    }
+    if (e < -29) return {INT64_MAX, negative, true};  // r·2^-e >= 2^31·2^30: far beyond any format G
     q = r << -e;  // < 2^62
   }
-  return negative ? -static_cast<std::int64_t>(q) : static_cast<std::int64_t>(q);
+  return {q, negative, false};
+}
+// The same as an int64: ±INT64_MAX with `overflow` set in the cases above.
+inline std::int64_t quotient_raw(std::int64_t n, std::int64_t d, int k, bool& overflow) {
+  const QuotientMagnitude m = quotient_magnitude(n, d, k);
+  if (m.overflow) overflow = true;
+  return m.negative ? -static_cast<std::int64_t>(m.q) : static_cast<std::int64_t>(m.q);
 }
 
 // round(2^k / a) (ties away from zero), saturating into int32; k in [0, 62].
@@ -295,6 +299,22 @@ template <int G, int Fn, int Fd>
   bool overflow = false;
   const std::int64_t q = detail::quotient_raw(n.raw(), d.raw(), k, overflow);
   return Wide<G>::from_raw(q, overflow || n.overflow() || d.overflow());
+}
+
+// narrow<R>(quotient<R's format>(n, d), sat): the same value and count, with the sign applied and
+// the range tested on the 32-bit magnitude (no 64-bit negation and compare).
+template <class R, int Fn, int Fd>
+[[nodiscard, gnu::always_inline]] inline R quotient_narrow(Wide<Fn> n, Wide<Fd> d, Saturation& sat) {
+  constexpr int k = R::kFrac - Fn + Fd;
+  static_assert(k >= 0 && k <= 62, "quotient_narrow needs R's format - Fn + Fd in [0, 62]");
+  const detail::QuotientMagnitude m = detail::quotient_magnitude(n.raw(), d.raw(), k);
+  const std::uint64_t limit = m.negative ? std::uint64_t{1} << 31 : std::uint64_t{INT32_MAX};
+  if (m.overflow || n.overflow() || d.overflow() || m.q > limit) {
+    sat.note();
+    return (m.negative && m.q != 0) ? R::min() : R::max();  // the sign of the quotient, as narrow() has it
+  }
+  const auto q = static_cast<std::uint32_t>(m.q);
+  return R::from_raw(static_cast<std::int32_t>(m.negative ? 0u - q : q));
 }
 
 // Angle wrapped to (−π, π] (raw in (−round(π·2^F), round(π·2^F)]), 0 <= F <= 29. Values
