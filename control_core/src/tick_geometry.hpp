@@ -38,7 +38,17 @@ WMM_TICK_INLINE JointTrig joint_trig(const std::array<Angle, 3>& theta) {
   t.t12 = angle_sum(t.t1, t.t2);
   t.t23 = angle_sum(t.t2, t.t3);
   t.t123 = angle_sum(t.t12, t.t3);
-  t.e6_angle = fx::wrap_angle((exact<28>(theta[0]) + exact<28>(theta[1]) + exact<28>(theta[2]) - exact<28>(kHalfPi)).wide());
+  // In 32 bits when no step overflows and the sum is already in (−π, π] (wrap_angle returns it as is).
+  constexpr auto kPi = static_cast<std::uint32_t>(fx::detail::pi_raw(Angle::kFrac));
+  std::int32_t e6 = 0;
+  if (!__builtin_add_overflow(theta[0].raw(), theta[1].raw(), &e6) &&
+      !__builtin_add_overflow(e6, theta[2].raw(), &e6) && !__builtin_sub_overflow(e6, kHalfPi.raw(), &e6) &&
+      static_cast<std::uint32_t>(e6) + (kPi - 1u) < 2u * kPi) {
+    t.e6_angle = Angle::from_raw(e6);
+  } else {
+    const auto sum = exact<28>(theta[0]) + exact<28>(theta[1]) + exact<28>(theta[2]) - exact<28>(kHalfPi);
+    t.e6_angle = fx::wrap_angle(sum.wide());
+  }
   // e6 = θ1+θ2+θ3 − π/2 (mod 2π): sin e6 = −c123, cos e6 = s123.
   t.e6.sin = negated(t.t123.cos);
   t.e6.cos = t.t123.sin;
@@ -73,17 +83,16 @@ WMM_TICK_INLINE JointRates joint_rates(const JointTrig& trig, const std::array<L
   // θ̇1 + θ̇2 whose determinant is L̂1·L̂2·sin θ2:
   //   θ̇1 = (ẋ c12 + ẏ s12 + L̂3 s3·φ̇) / (L̂1 sin θ2),
   //   θ̇1 + θ̇2 = −(ẋ c1 + ẏ s1 + L̂3 s23·φ̇) / (L̂2 sin θ2).
-  // Numerators at Q55 (±256 m/s; Length·Rate is Q55, Speed·Trig (Q58) floored to it), denominators
-  // Length·Trig at Q59, exact; each quotient is formed at Rate's Q26 from their normalised mantissas.
-  const Length l3s3 = fx::narrow<Length>(L[2] * trig.t3.sin, sat);
-  const Length l3s23 = fx::narrow<Length>(L[2] * trig.t23.sin, sat);
-  const auto st = [](Speed v, Trig c) { return exact<55, kAnyRaw, kTrigRaw>(v, c); };
-  const auto n1 = st(t.x_dot, trig.t12.cos) + st(t.y_dot, trig.t12.sin) + exact<55>(l3s3, t.phi_dot);
-  const auto n2 = st(t.x_dot, trig.t1.cos) + st(t.y_dot, trig.t1.sin) + exact<55>(l3s23, t.phi_dot);
-  const fx::Wide<26> q1 = fx::quotient<26>(n1.wide(), L[0] * s2);             // θ̇1
-  const fx::Wide<26> q12 = fx::quotient<26>(n2.wide(), L[1] * negated(s2));  // θ̇1 + θ̇2
-  const Rate r1 = fx::narrow<Rate>(q1, sat);
-  const Rate r12 = fx::narrow<Rate>(q12, sat);
+  // Numerators at Q55 (±256 m/s; Length·Rate is Q55, the Speed·Trig pair summed at Q58 and floored
+  // to it once), denominators Length·Trig at Q59, exact; each quotient is formed at Rate's Q26 from
+  // their normalised mantissas.
+  const Length l3s3 = fx::mul_narrow<Length>(L[2], trig.t3.sin, sat);  // one high word for L̂3 below 1 m
+  const Length l3s23 = fx::mul_narrow<Length>(L[2], trig.t23.sin, sat);
+  const auto st = [](Speed v, Trig c) { return exact<58, kAnyRaw, kTrigRaw>(v, c); };
+  const auto n1 = (st(t.x_dot, trig.t12.cos) + st(t.y_dot, trig.t12.sin)).coarser<3>() + exact<55>(l3s3, t.phi_dot);
+  const auto n2 = (st(t.x_dot, trig.t1.cos) + st(t.y_dot, trig.t1.sin)).coarser<3>() + exact<55>(l3s23, t.phi_dot);
+  const Rate r1 = fx::quotient_narrow<Rate>(n1.wide(), L[0] * s2, sat);             // θ̇1
+  const Rate r12 = fx::quotient_narrow<Rate>(n2.wide(), L[1] * negated(s2), sat);  // θ̇1 + θ̇2
   // θ̇2 and θ̇3 from the rounded θ̇1 and θ̇1 + θ̇2: the three rates sum to φ̇ exactly (Ĵ row 3).
   return {{r1, fx::sub(r12, r1, sat), fx::sub(t.phi_dot, r12, sat)}, guarded};
 }

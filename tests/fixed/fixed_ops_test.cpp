@@ -37,6 +37,14 @@ void check_narrow(std::int64_t raw) {
   const Narrowed ref = narrow_reference(raw, F - G);
   ASSERT_EQ(r.raw(), ref.raw) << "narrow Q" << F << "→Q" << G << " of " << raw;
   ASSERT_EQ(sat.count(), ref.saturated ? 1u : 0u) << "narrow Q" << F << "→Q" << G << " of " << raw;
+  if constexpr (F - G >= 1 && F - G <= 31) {  // narrow_to: the same value and count, and says so
+    Saturation sat_to;
+    Fixed<G> r_to;
+    const bool saturated = narrow_to(Wide<F>::from_raw(raw), r_to, sat_to);
+    ASSERT_EQ(r_to.raw(), ref.raw) << "narrow_to Q" << F << "→Q" << G << " of " << raw;
+    ASSERT_EQ(saturated, ref.saturated) << "narrow_to Q" << F << "→Q" << G << " of " << raw;
+    ASSERT_EQ(sat_to.count(), sat.count()) << "narrow_to Q" << F << "→Q" << G << " of " << raw;
+  }
 }
 
 template <int F, int G>
@@ -66,6 +74,14 @@ TEST(Narrow, RoundsHalfUpAndSaturates) {
   narrow_suite<60, 29>();
   narrow_suite<62, 0>();
   narrow_suite<33, 1>();
+}
+
+TEST(Narrow, ToReportsAnOverflowedWideAsSaturated) {
+  Saturation sat;
+  Fixed<29> r;
+  EXPECT_TRUE(narrow_to(Wide<59>::from_raw(5, true), r, sat));
+  EXPECT_EQ(r, Fixed<29>::max());
+  EXPECT_EQ(sat.count(), 1u);
 }
 
 TEST(Narrow, TiesGoTowardsPlusInfinity) {
@@ -169,6 +185,33 @@ TEST(MulHigh, IsNarrowOfTheProductAndNeverSaturates) {
     const auto wrapped = static_cast<std::int32_t>(static_cast<std::uint32_t>(c) + static_cast<std::uint32_t>(ref.raw));
     ASSERT_EQ(detail::mul_hi_round_add(c, a, b), wrapped) << c << " + " << a << " * " << b;
   }
+}
+
+// mul_narrow<R>(a, b) against narrow<R>(a * b): value and count, with a on both sides of the
+// pre-scaling bound 2^(31−k) (k = 32 − s) and at any scale, s = Fa + Fb − R's format.
+template <int R, int A, int B>
+void mul_narrow_suite() {
+  constexpr int k = 32 - (A + B - R);
+  const std::int32_t bound = std::int32_t{1} << (31 - k);
+  const std::int32_t edges[] = {0, 1, -1, bound - 1, -bound, bound, -bound - 1, INT32_MAX, INT32_MIN};
+  Rng rng(R * 10000 + A * 100 + B);
+  for (int i = 0; i < 200'000; ++i) {
+    const std::int32_t a = i < 900 ? edges[i % 9] : rng.i32_any_scale();
+    const std::int32_t b = i < 900 ? (i / 9 % 2 ? INT32_MIN : INT32_MAX) >> (i / 18 % 50 % 32) : rng.i32_any_scale();
+    Saturation s1, s2;
+    const auto fa = Fixed<A>::from_raw(a);
+    const auto fb = Fixed<B>::from_raw(b);
+    ASSERT_EQ((mul_narrow<Fixed<R>>(fa, fb, s1).raw()), (narrow<Fixed<R>>(fa * fb, s2).raw())) << a << " * " << b;
+    ASSERT_EQ(s1.count(), s2.count()) << a << " * " << b;
+  }
+}
+
+TEST(MulNarrow, IsNarrowOfTheProduct) {
+  mul_narrow_suite<29, 29, 30>();  // k = 2 (Length·Trig → Length)
+  mul_narrow_suite<31, 33, 26>();  // k = 4 (SeamError·Rate → SeamRate)
+  mul_narrow_suite<30, 29, 28>();  // k = 5
+  mul_narrow_suite<0, 31, 0>();    // k = 1
+  mul_narrow_suite<31, 31, 31>();  // k = 31
 }
 
 // round(a·2^s / b), ties away from zero, saturating (div's documented rule).

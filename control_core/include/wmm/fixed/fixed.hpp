@@ -233,6 +233,19 @@ template <class R, int F>
   }
 }
 
+// narrow<R>(w, sat) into r, and whether it saturated (for callers that must react to it, e.g. an
+// accumulator held at its estimate's bound): the in-range path is narrow()'s, the other calls it.
+template <class R, int F>
+[[nodiscard]] constexpr bool narrow_to(Wide<F> w, R& r, Saturation& sat) {
+  static_assert(F - R::kFrac >= 1 && F - R::kFrac <= 31, "narrow_to rounds off 1..31 fraction bits");
+  constexpr int s = F - R::kFrac;
+  const auto t = static_cast<std::int64_t>(static_cast<std::uint64_t>(w.raw()) + (std::uint64_t{1} << (s - 1)));
+  const std::int64_t q = t >> s;
+  const bool saturated = w.overflow() || static_cast<std::int64_t>(static_cast<std::int32_t>(q)) != q;
+  r = saturated ? narrow<R>(w, sat) : R::from_raw(static_cast<std::int32_t>(q));
+  return saturated;
+}
+
 // a + b and a − b in their own format, as narrow(a + b) would give them (saturating towards
 // the sign of the exact result, counted) in 32-bit operations.
 template <int F, class U>
@@ -269,6 +282,22 @@ template <class NewUnit, int F, class U>
 
 template <class R, int Fa, class Ua, int Fb, class Ub>
 [[nodiscard]] constexpr R mul(Fixed<Fa, Ua> a, Fixed<Fb, Ub> b, Saturation& sat) {
+  return narrow<R>(a * b, sat);
+}
+
+// narrow<R>(a * b, sat), the same value and count; when |a| < 2^(31−k), k = 32 − (Fa + Fb − R's
+// format), a·2^k is exact and the product's rounded high word is the result (cannot saturate):
+// SMMULR on the M4 after a range test, instead of a 64-bit round, shift and range check. An ARM core
+// without SMMULR (the M3) gains nothing by it and takes narrow() directly.
+template <class R, int Fa, class Ua, int Fb, class Ub>
+[[nodiscard]] constexpr R mul_narrow(Fixed<Fa, Ua> a, Fixed<Fb, Ub> b, Saturation& sat) {
+  constexpr int k = 32 - (Fa + Fb - R::kFrac);
+  static_assert(k >= 1 && k <= 31, "mul_narrow rounds off 1..31 fraction bits");
+#if !defined(__arm__) || defined(__ARM_FEATURE_DSP)
+  constexpr std::uint32_t half = std::uint32_t{1} << (31 - k);
+  const auto ua = static_cast<std::uint32_t>(a.raw());
+  if (ua + half < 2u * half) return R::from_raw(detail::mul_hi_round(static_cast<std::int32_t>(ua << k), b.raw()));
+#endif
   return narrow<R>(a * b, sat);
 }
 
