@@ -475,7 +475,7 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
         next[j] = rounded_in_range<PeParam>(theta_acc_[j]);
       }
     }
-    if (r.projected) ++projections_;
+    projections_ += r.projected ? 1u : 0u;
     theta_ = {next[0], next[1]};
     set_estimates(theta_now, sat);
   }
