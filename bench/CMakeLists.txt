@@ -37,4 +37,20 @@ else()
     set_tests_properties(bench.tick_${name} PROPERTIES LABELS "qemu;bench"
       PASS_REGULAR_EXPRESSION "count ${name} pe min [0-9]+ median [0-9]+ max [0-9]+ ticks 6001")
   endwhile()
+  # The image's command line (tools/profile-tick, tools/bench --recording): one law, another file,
+  # and clear errors for a bad law or a missing file.
+  set(_bench_qemu ${WMM_QEMU} -M netduinoplus2 -display none -monitor none -serial null -icount shift=0)
+  foreach(_case "pe;arg=law=pe;count fixed pe min;count fixed paper"
+                "inputs;arg=inputs=${_paper_recording},arg=law=paper;count fixed paper min.*ticks 6001;count fixed pe"
+                "bad_law;arg=law=nope;law= must be paper or pe;count fixed"
+                "missing_file;arg=inputs=${CMAKE_CURRENT_BINARY_DIR}/no-such.bin;cannot open .*no-such.bin;count fixed")
+    list(GET _case 0 _name)
+    list(GET _case 1 _args)
+    list(GET _case 2 _pass)
+    list(GET _case 3 _fail)
+    add_test(NAME bench.tick_fixed_cmdline_${_name}
+      COMMAND ${_bench_qemu} -semihosting-config enable=on,target=native,${_args} -kernel $<TARGET_FILE:bench_tick_fixed>)
+    set_tests_properties(bench.tick_fixed_cmdline_${_name} PROPERTIES LABELS "qemu;bench" TIMEOUT 120
+      PASS_REGULAR_EXPRESSION "${_pass}" FAIL_REGULAR_EXPRESSION "${_fail}")
+  endforeach()
 endif()
