@@ -15,6 +15,7 @@
 
 #include "float_law.hpp"
 #include "semihosting.hpp"
+#include "text_out.hpp"
 #include "wmm/hal/stm32/timing.hpp"
 #include "wmm/core/controller.hpp"
 #include "wmm/core/record.hpp"
@@ -35,40 +36,7 @@ wmm::hal::stm32::TimerCycleCounter<> tim2() {
 void timer_start() { tim2().start(); }
 inline std::uint32_t now() { return tim2().now(); }
 
-// Buffered output through semihosting.
-class Out {
- public:
-  void text(const char* s) {
-    while (*s != '\0') put(*s++);
-  }
-  void number(std::int64_t v) {
-    char tmp[21];
-    int n = 0;
-    std::uint64_t u = v < 0 ? ~static_cast<std::uint64_t>(v) + 1u : static_cast<std::uint64_t>(v);
-    do {
-      tmp[n++] = static_cast<char>('0' + static_cast<int>(u % 10u));
-      u /= 10u;
-    } while (u != 0u);
-    if (v < 0) put('-');
-    while (n > 0) put(tmp[--n]);
-  }
-  void hex(std::uint64_t v, int digits) {
-    for (int i = digits - 1; i >= 0; --i) put("0123456789abcdef"[(v >> (4 * i)) & 0xFu]);
-  }
-  void put(char c) {
-    if (len_ == sizeof(buf_)) flush();
-    buf_[len_++] = c;
-  }
-  void flush() {
-    wmm::rt::semihost_write(buf_, len_);
-    len_ = 0;
-  }
-
- private:
-  char buf_[4096];
-  std::size_t len_ = 0;
-};
-Out g_out;
+wmm::rt::TextOut<wmm::rt::semihost_write> g_out;  // buffered: semihosting calls are slow
 
 int g_fd = -1;
 bool read_words(std::int32_t* words, std::size_t count) {
@@ -85,18 +53,6 @@ bool read_words(std::int32_t* words, std::size_t count) {
 
 constexpr std::uint32_t kMaxTicks = 8192;
 std::uint32_t g_counts[kMaxTicks];
-
-void sort(std::uint32_t* v, std::uint32_t n) {
-  for (std::uint32_t i = 1; i < n; ++i) {
-    const std::uint32_t x = v[i];
-    std::uint32_t j = i;
-    while (j > 0 && v[j - 1] > x) {
-      v[j] = v[j - 1];
-      --j;
-    }
-    v[j] = x;
-  }
-}
 
 #if WMM_BENCH_VARIANT != 0
 #if WMM_BENCH_VARIANT == 1
@@ -231,7 +187,7 @@ int run(WheelLaw law, const char* law_name, const char* inputs) {
     g_counts[k] = t1 - t0;
   }
   wmm::rt::semihost_close(g_fd);
-  sort(g_counts, ticks);
+  wmm::rt::sort_ascending(g_counts, ticks);
   g_out.text("count ");
   g_out.text(kVariant);
   g_out.put(' ');

@@ -12,6 +12,7 @@ gtest_discover_tests(core_tests TEST_PREFIX core.)
 add_executable(core_replay ${CMAKE_SOURCE_DIR}/tests/target/core_replay.cpp)
 target_compile_definitions(core_replay PRIVATE WMM_REPLAY_HOST)
 target_link_libraries(core_replay PRIVATE wmm_core)
+target_include_directories(core_replay PRIVATE ${CMAKE_SOURCE_DIR}/firmware/rt)  # text_out.hpp
 wmm_strict(core_replay)
 
 # Synthetic replay file (6,000 ticks), generated at build time; the ARM identity tests read it

@@ -15,6 +15,7 @@ gtest_discover_tests(fixed_tests TEST_PREFIX fixed. DISCOVERY_TIMEOUT 30 PROPERT
 # One source for host and ARM: prints raw results of deterministic vectors.
 add_executable(fixed_identity ${CMAKE_SOURCE_DIR}/tests/target/fixed_identity.cpp)
 target_link_libraries(fixed_identity PRIVATE wmm_core)
+target_include_directories(fixed_identity PRIVATE ${CMAKE_SOURCE_DIR}/firmware/rt)  # text_out.hpp
 wmm_strict(fixed_identity)
 add_test(NAME fixed.identity_runs COMMAND fixed_identity)
 set_tests_properties(fixed.identity_runs PROPERTIES PASS_REGULAR_EXPRESSION "end of vectors")

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "semihosting.hpp"
+#include "text_out.hpp"
 #include "wmm/hal/stm32/timing.hpp"
 #include "wmm/core/controller.hpp"
 #include "wmm/core/paper_config.hpp"
@@ -23,19 +24,6 @@ inline std::uint32_t now() { return tim2().now(); }
 
 constexpr int kTicks = 501;
 std::array<std::uint32_t, kTicks> g_counts{};
-
-void sort(std::uint32_t* v, int n) {
-  for (int i = 1; i < n; ++i) {
-    const std::uint32_t x = v[i];
-    int j = i - 1;
-    while (j >= 0 && v[j] > x) {
-      v[j + 1] = v[j];
-      --j;
-    }
-    v[j + 1] = x;
-  }
-}
-
 
 // Tick k of a smooth sequence: joints drift from home, seam errors shrink (integer steps only).
 Inputs tick_inputs(int k) {
@@ -63,7 +51,7 @@ void bench(const char* name, WheelLaw law) {
     g_counts[static_cast<std::size_t>(k)] = t1 - t0;
     saturations += o.saturations;
   }
-  sort(g_counts.data(), kTicks);
+  wmm::rt::sort_ascending(g_counts.data(), kTicks);
   wmm::rt::semihost_puts(name);
   wmm::rt::semihost_puts(": min ");
   wmm::rt::print_u32(g_counts[0]);

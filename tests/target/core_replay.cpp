@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "text_out.hpp"
 #include "wmm/core/controller.hpp"
 #include "wmm/core/record.hpp"
 
@@ -36,38 +37,7 @@ void write_out(const char* data, std::size_t len) { wmm::rt::semihost_write(data
 void write_err(const char* text) { wmm::rt::semihost_puts(text); }
 #endif
 
-// --- buffered decimal output, identical on both platforms ----------------------------------
-class Out {
- public:
-  void number(std::int64_t v) {
-    char tmp[21];
-    int n = 0;
-    std::uint64_t u = v < 0 ? ~static_cast<std::uint64_t>(v) + 1u : static_cast<std::uint64_t>(v);
-    do {
-      tmp[n++] = static_cast<char>('0' + static_cast<int>(u % 10u));
-      u /= 10u;
-    } while (u != 0u);
-    if (v < 0) put('-');
-    while (n > 0) put(tmp[--n]);
-  }
-  void text(const char* s) {
-    while (*s != '\0') put(*s++);
-  }
-  void put(char c) {
-    if (len_ == sizeof(buf_)) flush();
-    buf_[len_++] = c;
-  }
-  void flush() {
-    write_out(buf_, len_);
-    len_ = 0;
-  }
-
- private:
-  char buf_[4096];
-  std::size_t len_ = 0;
-};
-
-Out g_out;
+wmm::rt::TextOut<write_out> g_out;  // decimal output, identical on both platforms
 
 bool read_words(std::int32_t* words, std::size_t count) {
   unsigned char bytes[4 * 32];

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "semihosting.hpp"
+#include "text_out.hpp"
 #include "wmm/hal/stm32/timing.hpp"
 #include "wmm/fixed/math.hpp"
 
@@ -43,15 +44,6 @@ inline void consume(const T& v) { asm volatile("" : : "r"(v) : "memory"); }
 std::uint32_t g_counts[kRuns];
 std::int32_t g_a[kRuns], g_b[kRuns];
 
-void sort(std::uint32_t* v, int n) {
-  for (int i = 1; i < n; ++i) {
-    const std::uint32_t x = v[i];
-    int j = i - 1;
-    while (j >= 0 && v[j] > x) { v[j + 1] = v[j]; --j; }
-    v[j + 1] = x;
-  }
-}
-
 void pad(const char* s, int width) {
   int n = 0;
   while (s[n] != '\0') ++n;
@@ -69,7 +61,7 @@ std::uint32_t g_overhead = 0;
 
 void report(const char* name) {
   for (int i = 0; i < kRuns; ++i) g_counts[i] = g_counts[i] > g_overhead ? g_counts[i] - g_overhead : 0u;
-  sort(g_counts, kRuns);
+  wmm::rt::sort_ascending(g_counts, kRuns);
   pad(name, 34);
   pad_u32(g_counts[0], 6);
   pad_u32(g_counts[kRuns / 2], 8);
@@ -104,14 +96,14 @@ int main() {
 
   // Cost of the measurement itself (two timer reads), subtracted from every figure.
   measure([](std::int32_t, std::int32_t) {});
-  sort(g_counts, kRuns);
+  wmm::rt::sort_ascending(g_counts, kRuns);
   g_overhead = g_counts[0];
   wmm::rt::semihost_puts("empty measurement: ");
   wmm::rt::print_u32(g_overhead);
   wmm::rt::semihost_puts(" (subtracted)\n");
   // Calibration: 100 NOPs must read as 100 counts, or the table is not in instructions.
   measure([](std::int32_t, std::int32_t) { asm volatile(".rept 100\n\tnop\n\t.endr"); });
-  sort(g_counts, kRuns);
+  wmm::rt::sort_ascending(g_counts, kRuns);
   wmm::rt::semihost_puts("calibration, 100 nops: ");
   wmm::rt::print_u32(g_counts[0] - g_overhead);
   wmm::rt::semihost_puts(" .. ");

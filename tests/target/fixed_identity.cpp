@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "text_out.hpp"
 #include "wmm/fixed/math.hpp"
 
 #if defined(__arm__)
@@ -22,46 +23,7 @@ namespace {
 
 using namespace wmm::fx;
 
-// Line-buffered text output with our own number formatting (identical on both sides).
-class Out {
- public:
-  Out& str(const char* s) {
-    while (*s != '\0') put(*s++);
-    return *this;
-  }
-  Out& hex(std::uint64_t v, int digits = 16) {
-    for (int i = digits - 1; i >= 0; --i) put("0123456789abcdef"[(v >> (4 * i)) & 0xFu]);
-    return *this;
-  }
-  Out& dec(std::int64_t v) {
-    char tmp[24];
-    int n = 0;
-    std::uint64_t u = v < 0 ? 0u - static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v);
-    do {
-      tmp[n++] = static_cast<char>('0' + u % 10u);
-      u /= 10u;
-    } while (u != 0u);
-    if (v < 0) put('-');
-    while (n > 0) put(tmp[--n]);
-    return *this;
-  }
-  void endl() {
-    put('\n');
-    flush();
-  }
-  void flush() {
-    write_out(buf_, len_);
-    len_ = 0;
-  }
-
- private:
-  void put(char c) {
-    if (len_ == sizeof(buf_)) flush();
-    buf_[len_++] = c;
-  }
-  char buf_[256];
-  std::size_t len_ = 0;
-};
+using Out = wmm::rt::TextOut<write_out, 256>;  // line-buffered, identical on both sides
 
 struct Rng {  // splitmix64
   std::uint64_t s;
@@ -85,10 +47,10 @@ class Digest {
     for (int i = 0; i < 8; ++i) {
       hash_ = (hash_ ^ ((u >> (8 * i)) & 0xFFu)) * 0x100000001B3u;
     }
-    if (count_ < 3) out_.str(name_).str(" sample ").dec(input).str(" -> ").dec(result).endl();
+    if (count_ < 3) out_.text(name_).text(" sample ").number(input).text(" -> ").number(result).line();
     ++count_;
   }
-  ~Digest() { out_.str(name_).str(" n=").dec(count_).str(" hash=").hex(hash_).endl(); }
+  ~Digest() { out_.text(name_).text(" n=").number(count_).text(" hash=").hex(hash_).line(); }
 
  private:
   Out& out_;
@@ -195,6 +157,6 @@ int main() {
       d.add(a ^ b, static_cast<std::int32_t>(sat.count()));
     }
   }
-  out.str("end of vectors").endl();
+  out.text("end of vectors").line();
   return 0;
 }
