@@ -171,9 +171,7 @@ fx::Wide<F> plus_bounded(fx::Wide<F> a, fx::Wide<F> b) {
 // same rounding (half up), without the range check.
 template <class R, int F>
 R rounded_in_range(fx::Wide<F> w) {
-  static_assert(F - R::kFrac >= 1 && F - R::kFrac <= 31);
-  constexpr int s = F - R::kFrac;
-  return R::from_raw(static_cast<std::int32_t>((w.raw() + (std::int64_t{1} << (s - 1))) >> s));
+  return R::from_raw(static_cast<std::int32_t>(fx::detail::round_off<F - R::kFrac>(w.raw())));
 }
 
 // −x at Q28: exact (x·4) for raw(x) in (−2^29, 2^29], where −x·4 fits an int32; otherwise narrow.
@@ -263,9 +261,9 @@ void PeIdentifier::configure(const Config& cfg, Saturation& sat) {
   v_n_squared_ = cfg.pe.v_n * cfg.pe.v_n;  // Q56, exact
   lo_ = fx::reciprocal<PeParam>(cfg.pe.hi, sat);
   hi_ = fx::reciprocal<PeParam>(cfg.pe.lo, sat);
-  theta_below_2_ = hi_ < PeParam::from(2.0);
+  theta_below_2_ = hi_ < PeParam::from(2.0);  // θ̂ ∈ [1/hi, 1/lo] = [lo_, hi_] (reset: 1 < hi_)
   acc_lo_ = fx::Wide<55>::from_raw(lo_.wide().align<55>().raw() - (std::int64_t{1} << 25));  // rounds to lo_ − 1 lsb below
-  acc_hi_ = fx::Wide<55>::from_raw(hi_.wide().align<55>().raw() + (std::int64_t{1} << 25));  // rounds to hi_ + 1 lsb from here  // θ̂ ∈ [1/hi, 1/lo] = [lo_, hi_] (reset: 1 < hi_)
+  acc_hi_ = fx::Wide<55>::from_raw(hi_.wide().align<55>().raw() + (std::int64_t{1} << 25));  // rounds to hi_ + 1 lsb from here
   k_ = {cfg.k14[0], cfg.k14[1], cfg.k14[2]};
   // z's sums go unchecked for θ̂ < 2, k1, k2 < 16/s and k3 < 2/s (measured_regression's bounds).
   regression_bounded_ = theta_below_2_ && k_[0] < Gain::from(16.0) && k_[1] < Gain::from(16.0) && k_[2] < Gain::from(2.0) &&

@@ -207,16 +207,24 @@ template <class R, int Fa, class Ua, int Fb, class Ub>
 
 // --- rounding and saturation -------------------------------------------------------------
 
+namespace detail {
+// (raw + 2^(S−1)) >> S, narrow's rounding (to nearest, ties up) of a raw by S bits, 1 <= S <= 31.
+// The sum is formed unsigned: it wraps only for raw > INT64_MAX − 2^(S−1), and then the shifted
+// value is below −2^31, so a range test sees it out of range like any other.
+template <int S>
+constexpr std::int64_t round_off(std::int64_t raw) {
+  static_assert(S >= 1 && S <= 31, "round_off rounds off 1..31 fraction bits");
+  return static_cast<std::int64_t>(static_cast<std::uint64_t>(raw) + (std::uint64_t{1} << (S - 1))) >> S;
+}
+}  // namespace detail
+
 // Rounds a Wide into the format of R; saturates (and counts it) when out of range.
 template <class R, int F>
 [[nodiscard]] constexpr R narrow(Wide<F> w, Saturation& sat) {
   if constexpr (F - R::kFrac >= 1 && F - R::kFrac <= 31) {
-    // Same result as the align<R::kFrac>() path below, in fewer steps: raw + half, then one shift. The
-    // sum wraps only for raw > INT64_MAX − half, and then the shifted value is below −2^31
-    // (s ≤ 31), so it saturates like any other out-of-range value, towards the sign of raw.
-    constexpr int s = F - R::kFrac;
-    const auto t = static_cast<std::int64_t>(static_cast<std::uint64_t>(w.raw()) + (std::uint64_t{1} << (s - 1)));
-    const std::int64_t r = t >> s;
+    // Same result as the align<R::kFrac>() path below, in fewer steps: raw + half, then one shift
+    // (round_off); where that sum wraps the value saturates towards the sign of raw, as it should.
+    const std::int64_t r = detail::round_off<F - R::kFrac>(w.raw());
     if (w.overflow() || static_cast<std::int64_t>(static_cast<std::int32_t>(r)) != r) {
       sat.note();
       return (w.raw() < 0) ? R::min() : R::max();
@@ -237,10 +245,7 @@ template <class R, int F>
 // accumulator held at its estimate's bound): the in-range path is narrow()'s, the other calls it.
 template <class R, int F>
 [[nodiscard]] constexpr bool narrow_to(Wide<F> w, R& r, Saturation& sat) {
-  static_assert(F - R::kFrac >= 1 && F - R::kFrac <= 31, "narrow_to rounds off 1..31 fraction bits");
-  constexpr int s = F - R::kFrac;
-  const auto t = static_cast<std::int64_t>(static_cast<std::uint64_t>(w.raw()) + (std::uint64_t{1} << (s - 1)));
-  const std::int64_t q = t >> s;
+  const std::int64_t q = detail::round_off<F - R::kFrac>(w.raw());
   const bool saturated = w.overflow() || static_cast<std::int64_t>(static_cast<std::int32_t>(q)) != q;
   r = saturated ? narrow<R>(w, sat) : R::from_raw(static_cast<std::int32_t>(q));
   return saturated;
