@@ -174,6 +174,13 @@ R rounded_in_range(fx::Wide<F> w) {
   return R::from_raw(static_cast<std::int32_t>(fx::detail::round_off<F - R::kFrac>(w.raw())));
 }
 
+// x·y rounded to PeRate for |x| < 1 (|raw| < 2^28) and y at Q29 (θ̂, D̂): x·8 fits Q31 exactly and
+// the product is its Q28 high word (the same value as the narrow, which cannot saturate).
+template <class Y>
+PeRate small_times(PeRate x, Y y) {
+  return fx::mul_high<PeRate>(fx::Fixed<31, u::One>::from_raw(x.raw() * 8), y);
+}
+
 // −x at Q28: exact (x·4) for raw(x) in (−2^29, 2^29], where −x·4 fits an int32; otherwise narrow.
 WMM_TICK_INLINE PeRate negated_rate(Rate x, Saturation& sat) {
   if ((std::uint32_t{1} << 29) - static_cast<std::uint32_t>(x.raw()) < (std::uint32_t{1} << 30)) {
@@ -378,14 +385,13 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
     const std::uint32_t w_bits =
         magnitude(w[0][0]) | magnitude(w[0][1]) | magnitude(w[1][0]) | magnitude(w[1][1]) | magnitude(w[2][1]);
     if (w_bits < (std::uint32_t{1} << 28)) {
-      // |W_f| < 1: W_f·8 fits Q31 exactly and each W_f·θ̂ is its rounded Q28 high word (θ̂ at Q29); ε is
-      // z_f minus those, each subtraction saturating (counted): within 1 lsb of the whole sum rounded once.
-      using Scaled = fx::Fixed<31, u::One>;
-      const auto model = [](PeRate a, PeParam t) { return fx::mul_high<PeRate>(Scaled::from_raw(a.raw() * 8), t); };
+      // |W_f| < 1: each W_f·θ̂ is a high word (small_times); ε is z_f minus those, each subtraction
+      // saturating (counted): within 1 lsb of the whole sum rounded once.
       for (std::size_t i = 0; i < 2; ++i) {
-        eps[i] = fx::sub(fx::sub(z_f_[i], model(w[i][0], theta_now.rho), sat), model(w[i][1], theta_now.kappa), sat);
+        const PeRate first = fx::sub(z_f_[i], small_times(w[i][0], theta_now.rho), sat);
+        eps[i] = fx::sub(first, small_times(w[i][1], theta_now.kappa), sat);
       }
-      eps[2] = fx::sub(z_f_[2], model(w[2][1], theta_now.kappa), sat);
+      eps[2] = fx::sub(z_f_[2], small_times(w[2][1], theta_now.kappa), sat);
     } else if (theta_below_2_) {
       // Each W_f·θ̂ < 2^31·2^30 (θ̂ < 2), so −W_f·θ̂ (Q57) sums without overflow checks; z_f is whole at
       // Q28, so narrow(z_f − W_f·θ̂) = z_f + narrow(−W_f·θ̂), saturating where it would (the add), unless
@@ -409,10 +415,8 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
     }
     PeRate ws21{};  // D̂·W_f(3, 2): row 3 of W_f·S^(1/2)
     if (((magnitude(w[2][1]) | magnitude(eps[2])) >> 28) == 0) {
-      // Both below 1 (rad/s): ×8 they fit Q31 exactly, and D̂ (Q29) times that is the Q28 high word.
-      using Scaled = fx::Fixed<31, u::One>;
-      ws21 = fx::mul_high<PeRate>(conf.D_hat, Scaled::from_raw(w[2][1].raw() * 8));
-      eps[2] = fx::mul_high<PeRate>(conf.D_hat, Scaled::from_raw(eps[2].raw() * 8));
+      ws21 = small_times(w[2][1], conf.D_hat);  // both below 1 (rad/s)
+      eps[2] = small_times(eps[2], conf.D_hat);
     } else {
       ws21 = fx::narrow<PeRate>(conf.D_hat * w[2][1], sat);
       eps[2] = fx::narrow<PeRate>(conf.D_hat * eps[2], sat);
