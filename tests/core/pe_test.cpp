@@ -117,25 +117,35 @@ TEST(PeIdentifier, MatchesDoubleReferenceTickByTick) {
   EXPECT_LT(worst_a2, 3e-6);
 }
 
-// One tick of the identifier alone and of the double reference on the same hand-made tick values:
-// false if they disagree on the skip or anything saturated; widens the worst relative |Δâ1|, |Δâ2|.
+// Hand-made tick values for the identifier alone.
 struct HandTick {
   Inputs in;
   JointTrig trig;
   Configuration conf;
   PlatformCommand pc;
 };
-bool compare_tick(PeIdentifier& pe, ref::Pe& r, const Config& cfg, const HandTick& h, Saturation& sat,
-                  double& worst_a1, double& worst_a2) {
-  const PeIdentifier::Result res = pe.update(h.in, h.conf, h.trig, h.pc, sat);
-  ref::Tick tk{};
-  std::tie(tk.xE, tk.yE, tk.D) = std::tuple(to_double(h.conf.x_hat), to_double(h.conf.y_hat), to_double(h.conf.D_hat));
-  std::tie(tk.e6, tk.vP, tk.wP) = std::tuple(to_double(h.trig.e6_angle), to_double(h.pc.v_Pd), to_double(h.pc.omega_Pd));
-  const auto rr = r.update(in_of(h.in), tk, gains_of(cfg));
-  worst_a1 = std::max(worst_a1, std::fabs(to_double(pe.wheel_params().a1) - r.a1()) / r.a1());
-  worst_a2 = std::max(worst_a2, std::fabs(to_double(pe.wheel_params().a2) - r.a2()) / r.a2());
-  return res.skipped == rr[0] && sat.count() == 0u;
-}
+// The identifier alone (paper configuration, law pe) next to the double reference. tick(h) runs both
+// on the same hand-made tick values: false if they disagree on the skip or anything saturated; it
+// widens the worst relative |Δâ1|, |Δâ2|.
+struct AloneVsReference {
+  Config cfg = paper_config(WheelLaw::pe);
+  Saturation sat;
+  PeIdentifier pe;
+  ref::Pe r = reference_pe(cfg);
+  double worst_a1 = 0, worst_a2 = 0;
+
+  AloneVsReference() { pe.configure(cfg, sat); }
+  bool tick(const HandTick& h) {
+    const PeIdentifier::Result res = pe.update(h.in, h.conf, h.trig, h.pc, sat);
+    ref::Tick tk{};
+    std::tie(tk.xE, tk.yE, tk.D) = std::tuple(to_double(h.conf.x_hat), to_double(h.conf.y_hat), to_double(h.conf.D_hat));
+    std::tie(tk.e6, tk.vP, tk.wP) = std::tuple(to_double(h.trig.e6_angle), to_double(h.pc.v_Pd), to_double(h.pc.omega_Pd));
+    const auto rr = r.update(in_of(h.in), tk, gains_of(cfg));
+    worst_a1 = std::max(worst_a1, std::fabs(to_double(pe.wheel_params().a1) - r.a1()) / r.a1());
+    worst_a2 = std::max(worst_a2, std::fabs(to_double(pe.wheel_params().a2) - r.a2()) / r.a2());
+    return res.skipped == rr[0] && sat.count() == 0u;
+  }
+};
 
 // The hand-made tick values of the identifier-alone tests, at a moderate speed (times v_scale).
 HandTick moderate_values(int k, const Inputs& in, double v_scale = 1.0) {
@@ -156,23 +166,18 @@ HandTick moderate_values(int k, const Inputs& in, double v_scale = 1.0) {
 // ±2; z's checked sums are the next test's), x̂_E = 2.1 m does the same for the lever arms (theirs need |x̂_E|, |ŷ_E| ≤ 2 m), and the
 // identifier still follows the double reference without saturating.
 TEST(PeIdentifier, LargeRegressorTakesCheckedSumsAndMatchesReference) {
-  const Config cfg = paper_config(WheelLaw::pe);
-  Saturation sat;
-  PeIdentifier pe;
-  pe.configure(cfg, sat);
-  ref::Pe r = reference_pe(cfg);
-  double worst_a1 = 0, worst_a2 = 0;
+  AloneVsReference s;
   for (int k = 0; k < 1000; ++k) {
     HandTick h = moderate_values(k, sequence_inputs(k, 4.0, 0.5));
     h.conf.x_hat = to_fixed<Length>(2.1, "x");  // beyond 2 m: the lever arms' checked sums too
     h.pc.v_Pd = to_fixed<Speed>(4.5 + 0.3 * std::sin(0.5 * 0.01 * k), "v");
     ASSERT_GT(std::fabs(to_double(h.pc.v_Pd) * to_double(h.trig.e6.cos)), 2.0 * 1.4);  // |W(1, 1)| > 2 for ρ̂ ≤ 1.4
-    ASSERT_TRUE(compare_tick(pe, r, cfg, h, sat, worst_a1, worst_a2)) << "tick " << k;
+    ASSERT_TRUE(s.tick(h)) << "tick " << k;
   }
-  EXPECT_GT(std::fabs(r.rho - 1.0) + std::fabs(r.kappa - 1.0), 1e-3);  // the estimates moved
-  std::printf("pe fixed vs double, v_P ≈ 4.5 m/s: max relative |Δâ1| %.3g, |Δâ2| %.3g\n", worst_a1, worst_a2);
-  EXPECT_LT(worst_a1, 3e-6);
-  EXPECT_LT(worst_a2, 3e-6);
+  EXPECT_GT(std::fabs(s.r.rho - 1.0) + std::fabs(s.r.kappa - 1.0), 1e-3);  // the estimates moved
+  std::printf("pe fixed vs double, v_P ≈ 4.5 m/s: max relative |Δâ1| %.3g, |Δâ2| %.3g\n", s.worst_a1, s.worst_a2);
+  EXPECT_LT(s.worst_a1, 3e-6);
+  EXPECT_LT(s.worst_a2, 3e-6);
 }
 
 // One tick of the identifier alone, with the hand-made tick values of moderate_values at a moderate
@@ -187,21 +192,16 @@ PeIdentifier::Result moderate_tick(PeIdentifier& pe, int k, const Inputs& in, Sa
 // steps (×0.6 → ×2.4 → ×0.3 of the moderate ticks' speed: m² moves by 16 and 1/64, through many exponents as W_f follows)
 // take both paths, in turn and back; the identifier follows the double reference all along.
 TEST(PeIdentifier, MantissaReciprocalNewtonAndFullAgreeWithReference) {
-  const Config cfg = paper_config(WheelLaw::pe);
-  Saturation sat;
-  PeIdentifier pe;
-  pe.configure(cfg, sat);
-  ref::Pe r = reference_pe(cfg);
-  double worst_a1 = 0, worst_a2 = 0;
+  AloneVsReference s;
   for (int k = 0; k < 3000; ++k) {
     const double v = k < 1000 ? 0.6 : (k < 2000 ? 2.4 : 0.3);  // × (0.5 + 0.3 sin): 0.12 .. 1.92 m/s
     const HandTick h = moderate_values(k, sequence_inputs(k, v, 0.2), v);
-    ASSERT_TRUE(compare_tick(pe, r, cfg, h, sat, worst_a1, worst_a2)) << "tick " << k;
+    ASSERT_TRUE(s.tick(h)) << "tick " << k;
   }
-  EXPECT_GT(std::fabs(r.rho - 1.0) + std::fabs(r.kappa - 1.0), 1e-3);  // the estimates moved
-  std::printf("pe fixed vs double, speed steps: max relative |Δâ1| %.3g, |Δâ2| %.3g\n", worst_a1, worst_a2);
-  EXPECT_LT(worst_a1, 3e-6);
-  EXPECT_LT(worst_a2, 3e-6);
+  EXPECT_GT(std::fabs(s.r.rho - 1.0) + std::fabs(s.r.kappa - 1.0), 1e-3);  // the estimates moved
+  std::printf("pe fixed vs double, speed steps: max relative |Δâ1| %.3g, |Δâ2| %.3g\n", s.worst_a1, s.worst_a2);
+  EXPECT_LT(s.worst_a1, 3e-6);
+  EXPECT_LT(s.worst_a2, 3e-6);
 }
 
 // With lo < 1/2 the bound 1/lo of θ̂ is above 2, so z and ε take their overflow-checked sums
