@@ -9,7 +9,7 @@ if(WMM_TARGET STREQUAL "host")
   wmm_strict(bench_reference)
   # Google Benchmark: core ticks/s and SIL ticks/s (not a test).
   find_package(benchmark QUIET)
-  if(benchmark_FOUND AND WMM_SIM_FIXED)
+  if(benchmark_FOUND)
     add_executable(bench_host host_bench.cpp)
     target_compile_definitions(bench_host PRIVATE WMM_BENCH_INPUTS="${_paper_recording}"
                                WMM_BENCH_SCENARIO="${CMAKE_SOURCE_DIR}/scenarios/paper-straight.json")
@@ -33,8 +33,10 @@ else()
     target_link_libraries(${image} PRIVATE wmm_core wmm_hal wmm_semihost m)
     wmm_arm_image(${image})
     # Runs to the end (both laws over the whole recording); the figures are tools/bench's.
-    wmm_add_qemu_test(NAME bench.tick_${name} IMAGE ${image} TIMEOUT 300)
-    set_tests_properties(bench.tick_${name} PROPERTIES LABELS "qemu;bench"
+    add_test(NAME bench.tick_${name}
+      COMMAND /bin/sh ${CMAKE_CURRENT_SOURCE_DIR}/qemu_to_file.sh ${CMAKE_CURRENT_BINARY_DIR}/${image}.ticks.txt
+              ${WMM_QEMU} ${WMM_QEMU_ARGS} -kernel $<TARGET_FILE:${image}>)
+    set_tests_properties(bench.tick_${name} PROPERTIES TIMEOUT 300 LABELS "qemu;bench"
       PASS_REGULAR_EXPRESSION "count ${name} pe min [0-9]+ median [0-9]+ max [0-9]+ ticks 6001")
   endwhile()
   # The image's command line (tools/profile-tick, tools/bench --recording): one law, another file,
@@ -49,7 +51,8 @@ else()
     list(GET _case 2 _pass)
     list(GET _case 3 _fail)
     add_test(NAME bench.tick_fixed_cmdline_${_name}
-      COMMAND ${_bench_qemu} -semihosting-config enable=on,target=native,${_args} -kernel $<TARGET_FILE:bench_tick_fixed>)
+      COMMAND /bin/sh ${CMAKE_CURRENT_SOURCE_DIR}/qemu_to_file.sh ${CMAKE_CURRENT_BINARY_DIR}/cmdline_${_name}.ticks.txt
+              ${_bench_qemu} -semihosting-config enable=on,target=native,${_args} -kernel $<TARGET_FILE:bench_tick_fixed>)
     set_tests_properties(bench.tick_fixed_cmdline_${_name} PROPERTIES LABELS "qemu;bench" TIMEOUT 120
       PASS_REGULAR_EXPRESSION "${_pass}" FAIL_REGULAR_EXPRESSION "${_fail}")
   endforeach()

@@ -1,6 +1,6 @@
 #pragma once
 // Benchmark baseline only (never part of control_core or the firmware): the control tick of
-// shared/design/control-law.md section 4 (with 4b) written plainly in floating point, as one
+// docs/control-law.md §4 (with §4b) written plainly in floating point, as one
 // would without fixed point, for a scalar type T (double or float). Written from the spec's
 // formulas: no extended-precision accumulators, no tables, libm's sin/cos; Ĵ⁻¹·(ẋ, ẏ, φ̇) by
 // eliminating θ̇3 with Ĵ's third row and Cramer's rule on the remaining 2×2 system

@@ -22,23 +22,8 @@ add_library(wmm_semihost OBJECT rt/semihosting.cpp)
 target_include_directories(wmm_semihost PUBLIC rt)
 wmm_strict(wmm_semihost)
 
-# The images need the core's control tick; until control_core defines Controller::step they
-# stay out of the build (the same test the simulator's fixed backend uses).
-file(GLOB _core_sources ${CMAKE_SOURCE_DIR}/control_core/src/*.cpp)
-set(_core_has_step OFF)
-foreach(f ${_core_sources})
-  file(STRINGS ${f} _hits REGEX "Controller::step")
-  if(_hits)
-    set(_core_has_step ON)
-  endif()
-endforeach()
-set(WMM_FW_IMAGES ${_core_has_step})
+# The board is a Cortex-M4F; m3 builds the core and its tests only.
 if(NOT WMM_ARM_CPU STREQUAL "m4")
-  set(WMM_FW_IMAGES OFF)  # the board is a Cortex-M4F; m3 builds the core and its tests only
-endif()
-message(STATUS "wmm firmware images: ${WMM_FW_IMAGES}")
-set(WMM_FW_IMAGES ${WMM_FW_IMAGES} PARENT_SCOPE)
-if(NOT WMM_FW_IMAGES)
   return()
 endif()
 

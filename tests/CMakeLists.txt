@@ -1,7 +1,7 @@
 # Each suite lives in its own folder; host suites are GoogleTest, target suites QEMU images.
 if(WMM_TARGET STREQUAL "host")
   include(GoogleTest)
-  foreach(suite fixed core sim hal firmware pil faults replay fuzz lint)
+  foreach(suite fixed core sim hal firmware pil faults replay cli fuzz lint docs slurm)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
       add_subdirectory(${suite})
     endif()

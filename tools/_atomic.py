@@ -24,7 +24,25 @@ def write_text(path, text):
     replace_atomically(path, write)
 
 
+# What makes a figure differ between two runs of the same data: the SVG's <dc:date> and its random
+# element ids (matplotlib salts them with a fresh uuid unless svg.hashsalt is set), and the PNG's
+# "Software" text (the matplotlib version). Without them, rerunning a plot tool on the same data
+# rewrites every figure byte for byte.
+_STABLE_METADATA = {"svg": {"Date": None}, "png": {"Software": None}}
+_SVG_HASHSALT = "wmm"
+
+
 def savefig(fig, path, **kwargs):
-    """fig.savefig(path, **kwargs), the format taken from path's extension as matplotlib does."""
+    """fig.savefig(path, **kwargs), the format taken from path's extension as matplotlib does; SVG
+    and PNG without a date, version or random ids, so the same figure gives the same bytes."""
+    import matplotlib  # only the plot tools need it
+
     fmt = kwargs.pop("format", None) or os.path.splitext(path)[1].lstrip(".").lower() or None
-    replace_atomically(path, lambda tmp: fig.savefig(tmp, format=fmt, **kwargs))
+    metadata = {**_STABLE_METADATA.get(fmt, {}), **kwargs.pop("metadata", {})}
+    if metadata:
+        kwargs["metadata"] = metadata
+
+    def write(tmp):
+        with matplotlib.rc_context({"svg.hashsalt": _SVG_HASHSALT}):
+            fig.savefig(tmp, format=fmt, **kwargs)
+    replace_atomically(path, write)

@@ -1,4 +1,4 @@
-// Controller::step(): the equation groups of laws.hpp chained in the order of section 4.
+// Controller::step(): the equation groups of laws.hpp chained in the order of control-law.md §4.
 #include "wmm/core/controller.hpp"
 
 #include "tick_adaptation.hpp"

@@ -80,7 +80,7 @@ WMM_TICK_INLINE WheelParams wheel_adaptation_paper(WheelAccumulator& acc, const 
   // â1 ← â1 + T·γP1·e4·v_Pd (WheelStepGain·SpeedProduct is Q50).
   const SpeedProduct e4v = fx::mul_narrow<SpeedProduct>(conf.e4, platform.v_Pd, sat);  // one high word below 1/8 m
   acc.a1 = integrate<InvLength>(acc.a1, gains.a1_step, e4v);
-  // â2 ← â2 + T·γP2·ω_Pd·(e6 − e4·D̂); the e6 − e4·D̂ mix is the paper's (section 4b note).
+  // â2 ← â2 + T·γP2·ω_Pd·(e6 − e4·D̂); the e6 − e4·D̂ mix is the paper's (control-law.md §4b, note on eq. 48).
   const MixedError mix = fx::narrow<MixedError>((exact<58>(conf.e6) - exact<58>(conf.e4, conf.D_hat)).wide(), sat);
   const MixedRate rate = fx::mul_narrow<MixedRate>(platform.omega_Pd, mix, sat);  // one high word below 8 rad/s
   acc.a2 = integrate<Ratio>(acc.a2, gains.a2_step, rate);  // TurnStepGain·MixedRate is Q52

@@ -31,8 +31,8 @@ namespace {
 using namespace wmm;
 namespace st = hal::stm32;
 
-constexpr std::uint32_t kInnerHz = 1000;  // wheel-speed loop and scheduler resolution
-constexpr std::uint32_t kWatchdogMs = 50;
+constexpr std::uint32_t kInnerHz = fw::kBoardSchedulerHz;  // wheel-speed loop and scheduler resolution
+constexpr std::uint32_t kWatchdogMs = fw::kBoardWatchdogMs;
 
 // The sensor and actuator backends: the board's registers, or (wmm_board_stub, for QEMU)
 // deterministic stand-ins that take the same constructor arguments (stub_sensors.hpp).
@@ -109,7 +109,9 @@ int main() {
   limits.auto_start = false;  // the operator starts the weld (a config frame re-arms)
   limits.arm_ticks = 50;      // 0.5 s of valid sensors before tracking may start
   static fw::ControlApp<BoardHal> app(board, limits);
-  core::Config config = core::paper_config();  // until the host sends another config
+  // Until the host sends another config: the paper's robot with the wheel law that converges
+  // (robots/paper.json).
+  core::Config config = core::paper_config(core::WheelLaw::pe);
   app.configure(config);
 
   fw::PeriodicSchedule schedule({kInnerHz, g_clock.sysclk_hz, kWatchdogMs});

@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <cstring>
 
+#include "semihost_serial.hpp"
 #include "semihosting.hpp"
 #include "wmm/fw/lockstep_node.hpp"
-#include "wmm/hal/link/semihost_serial.hpp"
 #include "wmm/hal/stm32/timing.hpp"
 #include "wmm/hal/stm32/usart.hpp"
 
@@ -85,7 +85,7 @@ int main() {
   const char* in = nullptr;
   const char* out = nullptr;
   if (rt::semihost_cmdline(cmdline.data(), cmdline.size()) > 0 && semihost_paths(cmdline.data(), in, out)) {
-    static hal::SemihostSerial serial(in, out);
+    static fw::SemihostSerial serial(in, out);
     if (!serial.ok()) {
       rt::semihost_puts("wmm_qemu: cannot open the semihosting link files\n");
       return 3;

@@ -1,20 +1,20 @@
 #include "wmm/fw/supervisor.hpp"
 
+#include <string_view>
+
 #include "wmm/core/controller.hpp"
+#include "wmm/wire/messages.hpp"
 
 namespace wmm::fw {
 
-const char* to_string(State s) {
-  switch (s) {
-    case State::boot: return "boot";
-    case State::idle: return "idle";
-    case State::armed: return "armed";
-    case State::tracking: return "tracking";
-    case State::safe_stop: return "safe_stop";
-    case State::fault: return "fault";
-  }
-  return "?";
+const char* to_string(State s) { return wire::state_name(static_cast<std::uint8_t>(s)); }
+constexpr bool names_follow_states() {
+  using N = std::string_view;
+  const auto name = [](State st) { return N(wire::state_name(static_cast<std::uint8_t>(st))); };
+  return name(State::boot) == "boot" && name(State::idle) == "idle" && name(State::armed) == "armed" &&
+         name(State::tracking) == "tracking" && name(State::safe_stop) == "safe_stop" && name(State::fault) == "fault";
 }
+static_assert(names_follow_states(), "wire::state_name lists fw::State's names in its order");
 
 const char* to_string(Cause c) {
   switch (c) {

@@ -4,9 +4,7 @@
 #include <stdexcept>
 
 #include "wmm/sim/double_controller.hpp"
-#ifdef WMM_SIM_HAVE_FIXED
 #include "wmm/sim/fixed_backend.hpp"
-#endif
 
 namespace wmm::sim {
 namespace {
@@ -20,12 +18,17 @@ struct Entry {
 std::map<std::string, Entry>& registry() {
   static std::map<std::string, Entry> r = [] {
     std::map<std::string, Entry> m;
-    m["double"] = {"double-precision reference written from the spec",
-                   [](const Scenario& sc) { return std::make_unique<DoubleController>(sc); }};
-#ifdef WMM_SIM_HAVE_FIXED
+    m["double"] = {"double-precision reference written from docs/control-law.md",
+                   [](const Scenario& sc) -> std::unique_ptr<ControllerBackend> {
+                     // The reference computes the paper's law: no robustness options.
+                     if (sc.robustness.any()) {
+                       throw std::invalid_argument("the double reference has no robustness options (" + sc.robot_file +
+                                                   " turns some on); use --controller fixed");
+                     }
+                     return std::make_unique<DoubleController>(sc);
+                   }};
     m["fixed"] = {"fixed-point control_core in-process (SIL)",
                   [](const Scenario& sc) { return std::make_unique<FixedBackend>(sc); }};
-#endif
     return m;
   }();
   return r;
@@ -54,11 +57,7 @@ std::vector<BackendInfo> backends() {
 }
 
 std::string default_backend() {
-#ifdef WMM_SIM_HAVE_FIXED
   return "fixed";
-#else
-  return "double";
-#endif
 }
 
 }  // namespace wmm::sim

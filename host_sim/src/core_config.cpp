@@ -1,10 +1,15 @@
 #include "wmm/sim/core_config.hpp"
 
 #include "wmm/sim/quantize.hpp"
+#include "wmm/sim/robot.hpp"
 
 namespace wmm::sim {
 
-core::Config core_config(const Scenario& sc) {
+namespace {
+
+// Scenario and Robot hold the controller settings under the same names.
+template <class Settings>
+core::Config build_config(const Settings& sc) {
   using namespace core;
   Config c;
   c.period = to_fixed<Period>(sc.period, "control_period_s");
@@ -31,8 +36,23 @@ core::Config core_config(const Scenario& sc) {
   c.initial.a1 = to_fixed<InvLength>(1.0 / sc.estimates.wheel_radius, "1/estimates.wheel_radius_m");
   c.initial.a2 = to_fixed<Ratio>(sc.estimates.half_wheelbase / sc.estimates.wheel_radius,
                                  "estimates.half_wheelbase_m/wheel_radius_m");
+  const RobustnessOptions& r = sc.robustness;
+  c.robustness.project_links = r.project_links;
+  c.robustness.link_min = to_fixed<Length>(r.link_min, "robustness.link_bounds_m[0]");
+  c.robustness.link_max = to_fixed<Length>(r.link_max, "robustness.link_bounds_m[1]");
+  c.robustness.singularity_guard = r.singularity_guard;
+  c.robustness.sin_theta2_min = to_fixed<Unit>(r.sin_theta2_min, "robustness.sin_theta2_min");
+  c.robustness.limit_joint_rates = r.limit_joint_rates;
+  c.robustness.joint_rate_max = to_fixed<Rate>(r.joint_rate_max, "robustness.joint_rate_max_rad_s");
+  c.robustness.limit_wheel_rates = r.limit_wheel_rates;
+  c.robustness.wheel_rate_max = to_fixed<WheelRate>(r.wheel_rate_max, "robustness.wheel_rate_max_rad_s");
   return c;
 }
+
+}  // namespace
+
+core::Config core_config(const Scenario& sc) { return build_config(sc); }
+core::Config core_config(const Robot& robot) { return build_config(robot); }
 
 core::Inputs quantize_inputs(const TickInput& in) {
   using namespace core;

@@ -1,25 +1,20 @@
 // wmm-sim: runs a scenario with a controller backend against the plant (ideal, or with the
 // wmm-scenario/2 models) and writes trace.csv and summary.json into the output folder (whole
-// files or nothing); `sweep` and `sweep-merge` live in sweep_cli.cpp.
-#include <chrono>
+// files or nothing); `sweep`, `sweep-merge` and `sweep-info` live in sweep_cli.cpp.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 
 #include "wmm/sim/atomic_file.hpp"
 #include "wmm/sim/backends.hpp"
 #include "wmm/sim/cli.hpp"
-#ifdef WMM_SIM_HAVE_FIXED
 #include "wmm/sim/input_record.hpp"
-#endif
-#ifdef WMM_SIM_HAVE_LOG
 #include "wmm_build_rev.h"
 #include "wmm/replay/log_io.hpp"
 #include "wmm/sim/core_config.hpp"
-#endif
+#include "wmm/sim/progress.hpp"
 #include "wmm/sim/runner.hpp"
 #include "wmm/sim/scenario.hpp"
 #include "wmm/sim/sweep_cli.hpp"
@@ -45,29 +40,24 @@ int run_command(const RunArgs& a) {
   }
   auto backend = make_backend(a.controller, sc);
   if (a.substeps < 1) throw std::invalid_argument("--substeps must be >= 1");
+  if (const std::string why = backend->log_refusal(); !a.log.empty() && !why.empty()) {
+    throw std::invalid_argument("--log: " + why);
+  }
 
   fs::create_directories(a.out_dir);
   // Every output under NAME.part until the run has succeeded (wmm/sim/atomic_file.hpp).
   PendingFile trace(fs::path(a.out_dir) / "trace.csv");
   PendingFile summary(fs::path(a.out_dir) / "summary.json");
   std::optional<PendingFile> record;
-#ifdef WMM_SIM_HAVE_FIXED
   std::optional<InputRecorder> recorder;
   if (!a.record_inputs.empty()) {
     record.emplace(a.record_inputs);
     recorder.emplace(record->temp_path().string(), sc);
   }
-#else
-  if (!a.record_inputs.empty()) throw std::invalid_argument("--record-inputs needs the fixed-point core, not built in");
-#endif
 
-#ifdef WMM_SIM_HAVE_LOG
   std::optional<PendingFile> log_file;
   std::optional<wmm::replay::LogWriter> log_writer;
   if (!a.log.empty()) {
-    if (!backend->can_log()) {
-      throw std::invalid_argument("--log: the host cannot see what the image under QEMU used in a fault run; use -c sitl (the same firmware code) for a fault run's log");
-    }
     log_file.emplace(a.log);
     wmm::wire::LogHeader h;
     h.config = core_config(sc);
@@ -77,21 +67,16 @@ int run_command(const RunArgs& a) {
     for (std::size_t i = 0; i < id.size() && i < h.build_id.size(); ++i) h.build_id[i] = id[i];
     log_writer.emplace(log_file->temp_path().string(), h);
   }
-#else
-  if (!a.log.empty()) throw std::invalid_argument("--log needs the fixed-point core, not built in");
-#endif
 
   TraceWriter writer(trace.temp_path().string());
   RunOptions opt;
   opt.substeps = a.substeps;
   opt.on_row = [&writer](const TraceRow& r) { writer.write(r); };
-#ifdef WMM_SIM_HAVE_FIXED
   if (recorder || log_writer) {
     opt.on_tick = [&](const TickInput& in, const TickOutput& out) {
       if (recorder) recorder->write(in);
-#ifdef WMM_SIM_HAVE_LOG
       if (log_writer && out.answered) {  // a tick the firmware did not run has no record (a gap)
-        if (!out.raw) throw std::invalid_argument("--log needs a fixed-point backend (fixed or pil), not " + a.controller);
+        if (!out.raw) throw std::logic_error("--log: backend " + a.controller + " gave no fixed-point words (log_refusal() should have said so)");
         const RawOutputs& r = *out.raw;
         wmm::core::Outputs o;
         for (std::size_t i = 0; i < 3; ++i) {
@@ -118,49 +103,34 @@ int run_command(const RunArgs& a) {
                                                        true, out.fw_state, out.fw_flags));
         }
       }
-#endif
     };
   }
-#endif
-  const bool tty = isatty(STDERR_FILENO) != 0;
-  int last_percent = -1;
-  const auto start = std::chrono::steady_clock::now();
-  if (!a.quiet) {
-    opt.on_progress = [&](std::uint32_t k, std::uint32_t N) {
-      // Quick runs stay silent; a run still going after half a second reports its progress.
-      if (last_percent < 0 && std::chrono::steady_clock::now() - start < std::chrono::milliseconds(500)) return;
-      const int p = static_cast<int>(100.0 * k / N);
-      if (p == last_percent || (!tty && p % 10 != 0 && k != N)) return;
-      last_percent = p;
-      std::fprintf(stderr, tty ? "\rwmm-sim: %s %3d%%" : "wmm-sim: %s %d%%\n", sc.name.c_str(), p);
-      if (tty && k == N) std::fputc('\n', stderr);
-    };
-  }
+  if (!a.quiet) opt.on_progress = progress_on_stderr("wmm-sim: " + sc.name);
   const Summary s = run(sc, *backend, opt);
   writer.close();
-#ifdef WMM_SIM_HAVE_FIXED
   if (recorder) recorder->close();
-#endif
-#ifdef WMM_SIM_HAVE_LOG
   if (log_writer) log_writer->close();
-#endif
   summary.write(summary_json(s));
 
   trace.commit();
   summary.commit();
   if (record) record->commit();
-#ifdef WMM_SIM_HAVE_LOG
   if (log_file) log_file->commit();
-#endif
   std::cout << summary_table(s);
-  if (!a.quiet) std::cerr << "wmm-sim: wrote " << trace.path().string() << " and " << summary.path().string() << "\n";
+  if (!a.quiet) {
+    if (const std::string r = backend->run_report(); !r.empty()) std::cerr << r << "\n";
+    std::cerr << "wmm-sim: wrote " << trace.path().string() << " and " << summary.path().string();
+    if (record) std::cerr << ", inputs " << record->path().string();
+    if (log_file) std::cerr << ", log " << log_file->path().string() << " (replay: wmm-replay " << log_file->path().string() << ")";
+    std::cerr << "\n";
+  }
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"wmm-sim: welding mobile manipulator simulator (ideal plant of the control-law spec, section 5; sensor and actuator models with wmm-scenario/2)"};
+  CLI::App app{"wmm-sim: welding mobile manipulator simulator (ideal plant of docs/control-law.md §5; sensor and actuator models with wmm-scenario/2)"};
   app.require_subcommand(1);
 
   RunArgs a;
@@ -189,15 +159,25 @@ int main(int argc, char** argv) {
 
   const auto sweep = add_sweep_commands(app);
 
-  CLI11_PARSE(app, argc, argv);
+  app.footer("Exit status: 0 done; 1 bad input (scenario, sweep or fault file; the message names the file and the "
+             "JSON pointer) or a failed run; " + std::to_string(kUsageError) + " usage error (unknown option, missing or bad value).\n");
+  if (const int rc = parse_command_line(app, argc, argv); rc >= 0) return rc;
   try {
     if (const int rc = sweep(); rc >= 0) return rc;
     if (*check_cmd) {
+      // Every file is checked and reported; the status says whether any failed.
+      std::size_t bad = 0;
       for (const auto& f : to_check) {
-        const Scenario sc = load_scenario(f);
-        std::cout << f << ": ok (" << sc.name << ", " << sc.ticks() << " ticks)\n";
+        try {
+          const Scenario sc = load_scenario(f);
+          std::cout << f << ": ok (" << sc.name << ", " << sc.ticks() << " ticks)\n";
+        } catch (const std::exception& e) {
+          std::cerr << "wmm-sim: error: " << e.what() << "\n";
+          ++bad;
+        }
       }
-      return 0;
+      if (bad != 0) std::cerr << "wmm-sim: " << bad << " of " << to_check.size() << " files failed the check\n";
+      return bad == 0 ? 0 : 1;
     }
     return run_command(a);
   } catch (const std::exception& e) {

@@ -48,6 +48,12 @@ std::string flag_name(unsigned bit) {
 
 namespace {
 
+// k·T as a reader writes it: k/(1/T) when 1/T is a whole number (3.82 s, not 3.8200000000000003).
+double report_time(std::uint32_t k, double period) {
+  const double rate = std::round(1.0 / period);
+  return std::fabs(rate * period - 1.0) < 1e-12 ? k / rate : k * period;
+}
+
 // The faults the controller's inputs carry: seam validity, reference, tick cost, the frame.
 void apply_tick_faults(const Scenario& sc, double t, TickInput& in) {
   using K = Fault::Kind;
@@ -163,7 +169,7 @@ Summary run(const Scenario& sc, ControllerBackend& backend, const RunOptions& op
     if (!settled) {
       settled_since.reset();
     } else if (!settled_since) {
-      settled_since = t;
+      settled_since = report_time(k, sc.period);
     }
     if (out.flags != 0) ++sum.flagged_ticks;
     for (unsigned b = 0; b < 32; ++b) sum.flag_ticks[b] += (out.flags >> b) & 1u;

@@ -10,109 +10,18 @@
 #include <numbers>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
+#include <filesystem>
+
+#include "controller_keys.hpp"
+#include "json_check.hpp"
+#include "wmm/sim/robot.hpp"
 
 namespace wmm::sim {
 namespace {
 
-using nlohmann::json;
+using namespace json_check;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-// A JSON value with its pointer, so every complaint can say where it is.
-class Node {
- public:
-  Node(const json& j, std::string path, const std::string& file) : j_(j), path_(std::move(path)), file_(file) {}
-
-  [[noreturn]] void fail(const std::string& problem) const {
-    throw ScenarioError(file_ + ": " + (path_.empty() ? "/" : path_) + ": " + problem);
-  }
-
-  // An object whose keys must all be in `allowed`.
-  void expect_object(std::initializer_list<const char*> allowed) const {
-    if (!j_.is_object()) fail("must be an object");
-    for (const auto& [key, value] : j_.items()) {
-      bool known = false;
-      for (const char* a : allowed) known = known || key == a;
-      if (!known) Node(value, path_ + "/" + key, file_).fail("unknown key");
-    }
-  }
-
-  [[nodiscard]] bool has(const char* key) const { return j_.contains(key); }
-
-  [[nodiscard]] Node at(const char* key) const {
-    if (!j_.contains(key)) Node(j_, path_ + "/" + key, file_).fail("required key missing");
-    return Node(j_.at(key), path_ + "/" + key, file_);
-  }
-
-  [[nodiscard]] Node at(std::size_t i) const { return Node(j_.at(i), path_ + "/" + std::to_string(i), file_); }
-
-  [[nodiscard]] std::string string() const {
-    if (!j_.is_string()) fail("must be a string");
-    return j_.get<std::string>();
-  }
-
-  [[nodiscard]] double number() const {
-    if (!j_.is_number()) fail("must be a number");
-    const double v = j_.get<double>();
-    if (!std::isfinite(v)) fail("must be finite");
-    return v;
-  }
-
-  [[nodiscard]] double positive() const {
-    const double v = number();
-    if (!(v > 0)) fail("must be > 0 (is " + fmt(v) + ")");
-    return v;
-  }
-
-  [[nodiscard]] double non_negative() const {
-    const double v = number();
-    if (!(v >= 0)) fail("must be >= 0 (is " + fmt(v) + ")");
-    return v;
-  }
-
-  // A whole number in [0, max] (JSON integer; 3.0 is accepted, 3.5 is not).
-  [[nodiscard]] std::uint64_t whole(double max) const {
-    const double v = number();
-    if (!(v >= 0) || v != std::floor(v)) fail("must be a whole number >= 0 (is " + fmt(v) + ")");
-    if (v > max) fail("must be <= " + fmt(max) + " (is " + fmt(v) + ")");
-    if (j_.is_number_unsigned()) return j_.get<std::uint64_t>();
-    return static_cast<std::uint64_t>(v);
-  }
-
-  // An array of exactly n elements.
-  [[nodiscard]] std::size_t array(std::size_t n) const {
-    if (!j_.is_array()) fail("must be an array");
-    if (n != 0 && j_.size() != n) fail("must have " + std::to_string(n) + " elements (has " + std::to_string(j_.size()) + ")");
-    return j_.size();
-  }
-
-  template <std::size_t N, class Check>
-  [[nodiscard]] std::array<double, N> numbers(Check check) const {
-    (void)array(N);
-    std::array<double, N> out{};
-    for (std::size_t i = 0; i < N; ++i) out[i] = check(at(i));
-    return out;
-  }
-
-  [[nodiscard]] const std::string& path() const { return path_; }
-  [[nodiscard]] const json& raw() const { return j_; }
-
- private:
-  const json& j_;
-  std::string path_;
-  const std::string& file_;
-};
-
-double positive(const Node& n) { return n.positive(); }
-double non_negative(const Node& n) { return n.non_negative(); }
-double any_number(const Node& n) { return n.number(); }
 
 Pose2 pose(const Node& n) {
   n.expect_object({"x_m", "y_m", "heading_deg"});
@@ -140,24 +49,6 @@ Segment segment(const Node& n) {
     n.expect_object({"line", "arc"});
   }
   return s;
-}
-
-PeParams pe_params(const Node& n) {
-  n.expect_object({"tau_s", "v_n_mps", "lambda_per_s", "bounds"});
-  PeParams p;
-  if (n.has("tau_s")) p.tau = n.at("tau_s").positive();
-  if (n.has("v_n_mps")) p.v_n = n.at("v_n_mps").positive();
-  if (n.has("lambda_per_s")) p.lambda = n.at("lambda_per_s").positive();
-  if (n.has("bounds")) {
-    const Node b = n.at("bounds");
-    const auto lohi = b.numbers<2>(positive);
-    if (!(lohi[0] <= 1.0)) b.at(std::size_t{0}).fail("lower bound must be <= 1 (is " + fmt(lohi[0]) + ")");
-    if (!(lohi[1] >= 1.0)) b.at(std::size_t{1}).fail("upper bound must be >= 1 (is " + fmt(lohi[1]) + ")");
-    if (!(lohi[0] < lohi[1])) b.fail("lower bound must be below the upper bound");
-    p.lo = lohi[0];
-    p.hi = lohi[1];
-  }
-  return p;
 }
 
 // The `models` block of wmm-scenario/2; every key optional, defaults ideal (scenario.hpp).
@@ -230,60 +121,6 @@ Models models(const Node& n) {
   return m;
 }
 
-WheelLaw wheel_law(const Node& n) {
-  const std::string s = n.string();
-  if (s == "paper") return WheelLaw::paper;
-  if (s == "pe") return WheelLaw::pe;
-  if (s == "frozen") return WheelLaw::frozen;
-  n.fail("unknown wheel_law \"" + s + "\" (expected \"paper\", \"pe\" or \"frozen\")");
-}
-
-// Replays the text through a SAX pass that tracks the key path, to say where a parse failed.
-class ErrorLocator : public nlohmann::json_sax<json> {
- public:
-  std::string path;
-
-  bool null() override { return value(); }
-  bool boolean(bool) override { return value(); }
-  bool number_integer(number_integer_t) override { return value(); }
-  bool number_unsigned(number_unsigned_t) override { return value(); }
-  bool number_float(number_float_t, const string_t&) override { return value(); }
-  bool string(string_t&) override { return value(); }
-  bool binary(binary_t&) override { return value(); }
-  bool start_object(std::size_t) override { return push(false); }
-  bool key(string_t& k) override {
-    stack_.back().key = k;
-    return true;
-  }
-  bool end_object() override { return pop(); }
-  bool start_array(std::size_t) override { return push(true); }
-  bool end_array() override { return pop(); }
-  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
-    for (const Frame& f : stack_) path += "/" + (f.array ? std::to_string(f.count) : f.key);
-    return false;
-  }
-
- private:
-  struct Frame {
-    bool array = false;
-    std::size_t count = 0;
-    std::string key;
-  };
-  bool value() {
-    if (!stack_.empty() && stack_.back().array) ++stack_.back().count;
-    return true;
-  }
-  bool push(bool array) {
-    stack_.push_back({array, 0, ""});
-    return true;
-  }
-  bool pop() {
-    stack_.pop_back();
-    return value();
-  }
-  std::vector<Frame> stack_;
-};
-
 }  // namespace
 
 const char* to_string(WheelLaw law) {
@@ -310,19 +147,6 @@ bool Models::sensor_on() const {
 std::uint32_t Scenario::ticks() const { return static_cast<std::uint32_t>(std::llround(duration / period)); }
 
 namespace {
-
-json parse_json(const std::string& text, const std::string& file) {
-  try {
-    return json::parse(text);
-  } catch (const json::exception& e) {
-    ErrorLocator where;
-    (void)json::sax_parse(text, &where);
-    const std::string at = where.path.empty() ? "" : where.path + ": ";
-    // Out-of-range numbers (1e999) are the only way JSON text spells a non-finite value.
-    const bool overflow = dynamic_cast<const json::out_of_range*>(&e) != nullptr;
-    throw ScenarioError(file + ": " + at + (overflow ? "must be finite: " : "invalid JSON: ") + e.what());
-  }
-}
 
 constexpr std::array<std::pair<Fault::Kind, const char*>, 10> kFaultNames{{
     {Fault::Kind::seam_invalid, "seam_invalid"},
@@ -452,11 +276,7 @@ std::vector<Fault> parse_faults(const std::string& text, const std::string& file
 }
 
 std::vector<Fault> load_faults(const std::string& path, const Scenario& sc) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(path + ": cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_faults(text.str(), path, sc);
+  return parse_faults(read_text(path), path, sc);
 }
 
 Scenario parse_scenario(const std::string& text, const std::string& file) {
@@ -474,23 +294,53 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   } else {
     schema.fail("must be \"wmm-scenario/1\" or \"wmm-scenario/2\" (is \"" + version + "\")");
   }
+  const Node name = root.at("name");
+  sc.name = name.string();
+  if (sc.name.empty()) name.fail("must not be empty");
+  // A scenario may take its controller settings from a robot file and override single keys.
+  const bool has_robot = root.has("robot");
   if (sc.schema_version == 1) {
+    if (has_robot) {
+      root.expect_object({"schema", "name", "duration_s", "control_period_s", "plant", "initial", "seam", "gains",
+                          "adaptation", "estimates", "robot", "robustness"});
+    } else {
+      root.expect_object({"schema", "name", "duration_s", "control_period_s", "plant", "initial", "seam", "gains",
+                          "adaptation", "estimates"});
+    }
+  } else if (has_robot) {
     root.expect_object({"schema", "name", "duration_s", "control_period_s", "plant", "initial", "seam", "gains",
-                        "adaptation", "estimates"});
+                        "adaptation", "estimates", "models", "faults", "robot", "robustness"});
   } else {
     root.expect_object({"schema", "name", "duration_s", "control_period_s", "plant", "initial", "seam", "gains",
                         "adaptation", "estimates", "models", "faults"});
   }
-  const Node name = root.at("name");
-  sc.name = name.string();
-  if (sc.name.empty()) name.fail("must not be empty");
+  if (has_robot) {
+    const Node robot = root.at("robot");
+    const std::string given = robot.string();
+    if (given.empty()) robot.fail("must not be empty");
+    // Relative to the scenario file.
+    const std::filesystem::path rel(given);
+    const std::string path = rel.is_absolute() ? given : (std::filesystem::path(file).parent_path() / rel).string();
+    std::error_code ec;
+    const auto kind = std::filesystem::status(path, ec).type();
+    if (kind != std::filesystem::file_type::regular && kind != std::filesystem::file_type::not_found) {
+      robot.fail("must name a robot file (" + path + " is not a regular file)");
+    }
+    const Robot r = load_robot(path);
+    sc.robot_file = path;
+    sc.period = r.period;
+    sc.k = r.k;
+    sc.gamma = r.gamma;
+    sc.gamma_p = r.gamma_p;
+    sc.wheel_law = r.wheel_law;
+    sc.pe = r.pe;
+    sc.estimates = r.estimates;
+    sc.robustness = r.robustness;
+  }
+  controller_keys(root, sc, /*complete=*/!has_robot, /*law_required=*/false);
 
   const Node duration = root.at("duration_s");
   sc.duration = duration.positive();
-  const Node period = root.at("control_period_s");
-  sc.period = period.positive();
-  // 1 s is far beyond any sensible tick and keeps T inside the core's Period format (±2 s).
-  if (sc.period > 1.0) period.fail("must be <= 1 s (is " + fmt(sc.period) + ")");
   const double n = sc.duration / sc.period;
   if (std::abs(n - std::round(n)) > 1e-9 * std::max(1.0, n) || std::round(n) < 1) {
     duration.fail("must be a whole multiple (>= 1) of control_period_s (" + fmt(sc.duration) + " / " +
@@ -519,23 +369,6 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   if (count == 0) segments.fail("must not be empty");
   for (std::size_t i = 0; i < count; ++i) sc.segments.push_back(segment(segments.at(i)));
 
-  const Node gains = root.at("gains");
-  gains.expect_object({"k"});
-  sc.k = gains.at("k").numbers<6>(positive);
-
-  const Node adaptation = root.at("adaptation");
-  adaptation.expect_object({"gamma", "gamma_p", "wheel_law", "pe"});
-  sc.gamma = adaptation.at("gamma").numbers<3>(positive);
-  sc.gamma_p = adaptation.at("gamma_p").numbers<2>(non_negative);
-  if (adaptation.has("wheel_law")) sc.wheel_law = wheel_law(adaptation.at("wheel_law"));
-  if (adaptation.has("pe")) sc.pe = pe_params(adaptation.at("pe"));
-
-  const Node estimates = root.at("estimates");
-  estimates.expect_object({"link_lengths_m", "wheel_radius_m", "half_wheelbase_m"});
-  sc.estimates.links = estimates.at("link_lengths_m").numbers<3>(positive);
-  sc.estimates.wheel_radius = estimates.at("wheel_radius_m").positive();
-  sc.estimates.half_wheelbase = estimates.at("half_wheelbase_m").positive();
-
   if (root.has("models")) {
     const Node m = root.at("models");
     sc.models = models(m);
@@ -553,12 +386,6 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   return sc;
 }
 
-Scenario load_scenario(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(path + ": cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scenario(text.str(), path);
-}
+Scenario load_scenario(const std::string& path) { return parse_scenario(read_text(path), path); }
 
 }  // namespace wmm::sim

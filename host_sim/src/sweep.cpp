@@ -5,6 +5,8 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -29,6 +31,14 @@ std::string fmt(double v) {
   std::ostringstream s;
   s << v;
   return s.str();
+}
+
+// The double nearest to x written with 15 significant digits: a relative grid value is then the
+// decimal product a reader expects (0.025 × 1.8 = 0.045, not 0.045000000000000005).
+double as_decimal(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.15g", x);
+  return std::strtod(buf, nullptr);
 }
 
 [[noreturn]] void fail(const std::string& file, const std::string& path, const std::string& problem) {
@@ -127,6 +137,15 @@ void number_to(std::string& out, double v) {
 }
 
 }  // namespace
+
+const char* to_string(SweepVariable::Kind kind) {
+  switch (kind) {
+    case SweepVariable::Kind::grid: return "grid";
+    case SweepVariable::Kind::uniform: return "uniform";
+    case SweepVariable::Kind::normal: return "normal";
+  }
+  return "?";
+}
 
 const std::vector<std::string>& sweep_variable_names() {
   static const std::vector<std::string> names = [] {
@@ -279,7 +298,7 @@ Scenario sweep_scenario(const SweepSpec& spec, std::uint64_t i, std::vector<doub
         break;
     }
     const Setter& s = setter(v.name);
-    const double value = v.relative ? s.get(sc) * x : x;
+    const double value = v.relative ? as_decimal(s.get(sc) * x) : x;
     s.set(sc, value);
     values.push_back(value);
   }

@@ -1,14 +1,10 @@
-// `wmm-sim sweep` and `wmm-sim sweep-merge` (docs/sweeps.md).
+// `wmm-sim sweep`, `sweep-merge` (sweep_merge.cpp) and `sweep-info` (docs/sweeps.md).
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <map>
 #include <memory>
-#include <set>
 #include <thread>
-#include <sstream>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
@@ -16,6 +12,7 @@
 #include "wmm/sim/atomic_file.hpp"
 #include "wmm/sim/sweep.hpp"
 #include "wmm/sim/sweep_cli.hpp"
+#include "wmm/sim/sweep_merge.hpp"
 
 namespace fs = std::filesystem;
 
@@ -23,21 +20,14 @@ namespace wmm::sim {
 namespace {
 
 struct State {
-  std::string sweep_file, out_dir, shard = "0/1", merge_out;
+  std::string sweep_file, out_dir, shard = "0/1", merge_out, info_file;
   std::vector<std::string> merge_in;
   unsigned jobs = 0;
   bool quiet = false;
   CLI::App* sweep = nullptr;
   CLI::App* merge = nullptr;
+  CLI::App* info = nullptr;
 };
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::runtime_error(p.string() + ": cannot open");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 void parse_shard(const std::string& s, std::uint64_t& i, std::uint64_t& n) {
   const auto slash = s.find('/');
@@ -88,6 +78,8 @@ int sweep_command(const State& a) {
   meta["scenario"] = spec.base.name;
   meta["runs_total"] = spec.runs();
   meta["shard"] = {opt.shard, opt.shards};
+  // How each variable is drawn, so that plots tell a grid from a sample (tools/sweep-plot).
+  for (const SweepVariable& v : spec.variables) meta["variables"][v.name] = to_string(v.kind);
   meta["runs"] = rows.size();
   meta["converged"] = converged;
   meta["failed"] = failed;
@@ -99,79 +91,31 @@ int sweep_command(const State& a) {
   fs::create_directories(a.out_dir);
   write_file_atomically(fs::path(a.out_dir) / "runs.csv", csv);
   write_file_atomically(fs::path(a.out_dir) / "sweep.json", meta.dump(2) + "\n");
-  std::printf("sweep %s: %zu runs (shard %llu/%llu of %llu) on %u threads in %.1f s, %.1f runs/s; converged %llu (%.1f %%), failed %llu\n",
-              spec.base.name.c_str(), rows.size(), static_cast<unsigned long long>(opt.shard),
-              static_cast<unsigned long long>(opt.shards), static_cast<unsigned long long>(spec.runs()), jobs, secs,
+  const std::string part = opt.shards == 1 ? std::string()
+                                            : "shard " + std::to_string(opt.shard) + "/" + std::to_string(opt.shards) + ": ";
+  std::printf("sweep %s: %s%zu of %llu runs on %u threads in %.1f s, %.1f runs/s; converged %llu (%.1f %%), failed %llu\n",
+              spec.base.name.c_str(), part.c_str(), rows.size(), static_cast<unsigned long long>(spec.runs()), jobs, secs,
               secs > 0 ? static_cast<double>(rows.size()) / secs : 0.0, static_cast<unsigned long long>(converged),
               rows.empty() ? 0.0 : 100.0 * static_cast<double>(converged) / static_cast<double>(rows.size()), static_cast<unsigned long long>(failed));
   return 0;
 }
 
-// Joins shard folders into one: same sweep, same header, every run exactly once.
 int merge_command(const State& a) {
-  std::string header;
-  std::map<std::uint64_t, std::string> rows;
-  nlohmann::ordered_json first;
-  std::set<std::uint64_t> shards_seen;
-  double seconds = 0;
-  for (const std::string& dir : a.merge_in) {
-    const auto meta = nlohmann::ordered_json::parse(read_text(fs::path(dir) / "sweep.json"));
-    if (first.is_null()) {
-      first = meta;
-    } else if (meta["sweep"] != first["sweep"] || meta["runs_total"] != first["runs_total"] ||
-               meta["shard"][1] != first["shard"][1]) {
-      throw std::runtime_error(dir + ": not a shard of the same sweep as " + a.merge_in.front());
-    }
-    if (!shards_seen.insert(meta["shard"][0].get<std::uint64_t>()).second) {
-      throw std::runtime_error(dir + ": shard " + meta["shard"][0].dump() + " given twice");
-    }
-    seconds += meta["seconds"].get<double>();
-    std::istringstream csv(read_text(fs::path(dir) / "runs.csv"));
-    std::string line;
-    std::getline(csv, line);
-    if (header.empty()) header = line;
-    if (line != header) throw std::runtime_error(dir + "/runs.csv: header differs from the first shard's");
-    while (std::getline(csv, line)) {
-      if (line.empty()) continue;
-      const std::uint64_t run = std::stoull(line.substr(0, line.find(',')));
-      if (!rows.emplace(run, line).second) throw std::runtime_error(dir + "/runs.csv: run " + std::to_string(run) + " twice");
-    }
-  }
-  const std::uint64_t total = first["runs_total"].get<std::uint64_t>();
-  if (rows.size() != total) {
-    throw std::runtime_error("shards hold " + std::to_string(rows.size()) + " of the sweep's " + std::to_string(total) +
-                             " runs (missing shards?)");
-  }
-  std::string out = header + "\n";
-  std::uint64_t converged = 0;
-  for (const auto& [run, line] : rows) out += line + "\n";
-  {
-    std::istringstream h(header);
-    std::string col;
-    std::size_t idx = 0, conv_idx = 0;
-    while (std::getline(h, col, ',')) {
-      if (col == "converged") conv_idx = idx;
-      ++idx;
-    }
-    for (const auto& [run, line] : rows) {
-      std::istringstream l(line);
-      for (std::size_t i = 0; i <= conv_idx && std::getline(l, col, ','); ++i) {
-      }
-      converged += col == "1";
-    }
-  }
-  nlohmann::ordered_json meta = first;
-  meta["shard"] = {0, 1};
-  meta["runs"] = rows.size();
-  meta["converged"] = converged;
-  meta["seconds"] = seconds;
-  meta["runs_per_second"] = seconds > 0 ? static_cast<double>(rows.size()) / seconds : 0.0;
-  meta["merged_from"] = a.merge_in;
-  fs::create_directories(a.merge_out);
-  write_file_atomically(fs::path(a.merge_out) / "runs.csv", out);
-  write_file_atomically(fs::path(a.merge_out) / "sweep.json", meta.dump(2) + "\n");
-  std::printf("merged %zu shards: %zu runs, converged %llu\n", a.merge_in.size(), rows.size(),
-              static_cast<unsigned long long>(converged));
+  const MergeResult r = merge_sweep_shards(a.merge_in, a.merge_out);
+  std::printf("merged %llu shards: %llu runs, converged %llu\n", static_cast<unsigned long long>(r.shards),
+              static_cast<unsigned long long>(r.runs), static_cast<unsigned long long>(r.converged));
+  return 0;
+}
+
+// What a job runner needs before it splits a sweep: the file is valid, how many runs, which scenario.
+int info_command(const State& a) {
+  const SweepSpec spec = load_sweep(a.info_file);
+  nlohmann::ordered_json info;
+  info["schema"] = "wmm-sweep-info/1";
+  info["sweep"] = a.info_file;
+  info["scenario"] = spec.base.file;
+  info["runs"] = spec.runs();
+  std::printf("%s\n", info.dump(2).c_str());
   return 0;
 }
 
@@ -188,9 +132,12 @@ std::function<int()> add_sweep_commands(CLI::App& app) {
   st->merge = app.add_subcommand("sweep-merge", "join the output folders of a sweep's shards into one");
   st->merge->add_option("shards", st->merge_in, "shard output folders")->required();
   st->merge->add_option("--out,-o", st->merge_out, "merged output folder")->required();
+  st->info = app.add_subcommand("sweep-info", "check a sweep file; print its run count and scenario file (JSON)");
+  st->info->add_option("sweep", st->info_file, "sweep file (JSON, schema wmm-sweep/1)")->required();
   return [st]() -> int {
     if (*st->sweep) return sweep_command(*st);
     if (*st->merge) return merge_command(*st);
+    if (*st->info) return info_command(*st);
     return -1;
   };
 }

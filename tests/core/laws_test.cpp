@@ -1,4 +1,4 @@
-// Each equation group of section 4 against a double evaluation of the spec formula, fed with the
+// Each equation group of control-law.md §4 against a double evaluation of the spec formula, fed with the
 // exact values of the group's fixed-point inputs. Tolerances: a few lsb of the result format plus
 // the sin/cos error (≤ 1e-8, math.hpp) times the coefficient it multiplies.
 #include <gtest/gtest.h>

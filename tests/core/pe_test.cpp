@@ -1,4 +1,4 @@
-// Wheel law `pe` (section 4b): α in fixed point, the skip rule, the identifier against the double
+// Wheel law `pe` (control-law.md §4b): α in fixed point, the skip rule, the identifier against the double
 // reference tick by tick, and the projection with its counter.
 #include <gtest/gtest.h>
 

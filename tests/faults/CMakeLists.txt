@@ -15,7 +15,7 @@ set(_sc ${CMAKE_SOURCE_DIR}/scenarios)
 add_test(NAME faults.cli.scenario_faults
   COMMAND ${_sim} run ${_sc}/faults/seam-lost.json --out ${CMAKE_CURRENT_BINARY_DIR}/seam-lost -c sitl)
 set_tests_properties(faults.cli.scenario_faults PROPERTIES
-  PASS_REGULAR_EXPRESSION "supervisor: final state safe_stop, 3 events: tick 0 state tracking; tick 1005 error fault[^;]*: sensor_invalid")
+  PASS_REGULAR_EXPRESSION "supervisor: final state safe_stop, 3 events: tick 0 state tracking; tick 1005 error supervisor stop \\(cause sensor_invalid\\)")
 add_test(NAME faults.cli.faults_file
   COMMAND ${_sim} run ${_sc}/paper-straight.json --out ${CMAKE_CURRENT_BINARY_DIR}/frame-drop -c sitl
           --faults ${_sc}/faults/frame-drop.faults.json)

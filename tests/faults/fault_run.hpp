@@ -130,7 +130,8 @@ inline void expect_stopped_from(const FaultRun& r, std::size_t k0, fw::State s, 
   }
   const std::string state_text = std::string("state ") + fw::to_string(s) + " (" + fw::to_string(cause) + ")";
   EXPECT_TRUE(has_event(r, k0, state_text)) << "no '" << state_text << "' at tick " << k0 << events(r);
-  EXPECT_TRUE(has_event(r, k0, std::string(": ") + fw::to_string(cause))) << "no ErrorReport fault at tick " << k0 << events(r);
+  const std::string report_text = std::string("error supervisor stop (cause ") + fw::to_string(cause) + ")";
+  EXPECT_TRUE(has_event(r, k0, report_text)) << "no '" << report_text << "' (ErrorReport fault) at tick " << k0 << events(r);
   EXPECT_EQ(r.summary.final_state, static_cast<std::uint8_t>(s));
 }
 

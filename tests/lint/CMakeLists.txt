@@ -31,7 +31,6 @@ endif()
 
 add_library(wmm_lint_headers OBJECT headers.cpp)
 target_link_libraries(wmm_lint_headers PRIVATE wmm_fw)
-target_include_directories(wmm_lint_headers PRIVATE ${CMAKE_SOURCE_DIR}/firmware/rt)
 wmm_strict(wmm_lint_headers)
 
 # WMM_LINT=OFF skips the tests (the host-san preset: the same sources, linted once in host).

@@ -16,13 +16,13 @@
 #include "wmm/fw/wheel_pi.hpp"
 #include "wmm/hal/link/host_link.hpp"
 #include "wmm/hal/link/seam_link.hpp"
-#include "wmm/hal/link/semihost_serial.hpp"
 #include "wmm/hal/roles.hpp"
 #include "wmm/hal/stm32/clock.hpp"
 #include "wmm/hal/stm32/encoders.hpp"
 #include "wmm/hal/stm32/pins.hpp"
 #include "wmm/hal/stm32/regs.hpp"
 #include "wmm/hal/stm32/servos.hpp"
+#include "wmm/hal/stm32/timer_bits.hpp"
 #include "wmm/hal/stm32/timing.hpp"
 #include "wmm/hal/stm32/usart.hpp"
 #include "wmm/hal/stm32/wheel_pwm.hpp"
@@ -53,8 +53,6 @@ template void st::configure_pins<st::Mmio, st::kBoardPins.size()>(st::RccRegs&, 
                                            const decltype(st::kBoardPins)&);
 template class hal::LinkSeamSensor<st::Usart<>>;
 template class hal::HostLink<st::Usart<>>;
-template class hal::HostLink<hal::SemihostSerial>;
 template class fw::ClosedLoopWheels<st::QuadratureEncoders<>, st::HBridgePwm<>>;
 template class fw::ControlApp<hal::FrameHal>;
 template class fw::LockstepNode<st::Usart<>, st::TimerCycleCounter<>, std::uint32_t (*)()>;
-template class fw::LockstepNode<hal::SemihostSerial, st::TimerCycleCounter<>, std::uint32_t (*)()>;

@@ -109,7 +109,7 @@ TEST(Replay, GapIsReportedWithTheExactMissingRangeAndStopsTheReplay) {
   ASSERT_TRUE(c.gaps[0].ticks_known);
   EXPECT_EQ(c.gaps[0].first_tick, 20u);
   EXPECT_EQ(c.gaps[0].last_tick, 29u);
-  EXPECT_EQ(rp::describe(c.gaps[0]).rfind("missing seq 21..30 (10 frames), ticks 20..29", 0), 0u);
+  EXPECT_EQ(rp::describe(c.gaps[0]).rfind("missing seq 21..30 (10 frames lost), ticks 20..29", 0), 0u);
 
   const rp::ReplayResult stop = rp::run_replay(c, {});
   EXPECT_TRUE(stop.stopped_at_gap);
@@ -122,6 +122,18 @@ TEST(Replay, GapIsReportedWithTheExactMissingRangeAndStopsTheReplay) {
   EXPECT_EQ(on.gaps_crossed, 1u);
   EXPECT_EQ(on.ticks.size(), 40u);
   EXPECT_TRUE(on.first_mismatch);  // the missed updates show after the gap
+}
+
+TEST(Replay, TicksWithoutRecordsButNoLostFrameAreSaidToBeSo) {
+  const LoggedRun run = make_run(50);
+  // Records of ticks 0..19 and 30..49 in one stream: every sequence number present, ticks 20..29 not.
+  std::vector<w::LogRecord> kept(run.records.begin(), run.records.begin() + 20);
+  kept.insert(kept.end(), run.records.begin() + 30, run.records.end());
+  const auto c = parse(rp::encode_log(run.header, kept));
+  ASSERT_EQ(c.gaps.size(), 1u);
+  EXPECT_EQ(c.gaps[0].frames, 0u);
+  EXPECT_EQ(rp::describe(c.gaps[0]).rfind("no record for ticks 20..29 (no frame lost: the firmware did not run them)", 0), 0u)
+      << rp::describe(c.gaps[0]);
 }
 
 TEST(Replay, CorruptedFrameBecomesAGapAndNamesItsOffset) {

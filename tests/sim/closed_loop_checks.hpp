@@ -20,7 +20,7 @@ inline std::vector<TraceRow> trace_of(const Scenario& sc, ControllerBackend& bac
   return rows;
 }
 
-// Law paper, section 4a: e1 settles at v_R·(r̂/r − 1)/k1 (about 0.5 mm); e2, e3 go to zero.
+// Law paper, control-law.md §4a: e1 settles at v_R·(r̂/r − 1)/k1 (about 0.5 mm); e2, e3 go to zero.
 inline void expect_section4a_lag(const Scenario& sc, const std::vector<TraceRow>& rows, const char* who) {
   const TraceRow& end = rows.back();
   const double predicted = sc.speed * (end.r_hat / sc.plant.wheel_radius - 1) / sc.k[0];

@@ -29,7 +29,7 @@ Scenario exact_estimates(Scenario sc) {
 using test::trace_of;
 
 // With the model exact, the commanded velocities make the seam error decay as −K·E_E
-// (spec section 4 step 1); checked by moving plant and reference a microsecond.
+// (control-law.md §4 step 1); checked by moving plant and reference a microsecond.
 void expect_error_rate_is_minus_K_E(const Scenario& sc, const Seam& seam, double t0) {
   PlantState s0 = initial_state(sc);
   s0.theta[1] += 0.2;  // off home, so that e4..e6 ≠ 0 and the platform law matters too

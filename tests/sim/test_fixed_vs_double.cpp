@@ -162,7 +162,7 @@ TEST(InputRecord, CliRecordHoldsTheQuantisedInputsOfEveryTick) {
 namespace wmm::sim {
 namespace {
 
-// The pe update is skipped on the first tick and where the reference changes (spec 4b step 1):
+// The pe update is skipped on the first tick and where the reference changes (control-law.md §4b step 1):
 // on the corner that is k = 0 and the two junctions; the summary counts them per flag.
 TEST(FixedVsDouble, PeSkipsAreFlaggedAtStartAndJunctions) {
   Scenario sc = test::repo_scenario("corner");

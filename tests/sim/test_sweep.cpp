@@ -145,5 +145,71 @@ TEST(Sweep, ShardsMergeIntoTheWholeSweep) {
   EXPECT_EQ(test::run_wmm_sim("sweep " + kSmall + " --out " + (dir / "x").string() + " --shard 2/2", out, dir), 1) << out;
 }
 
+// The merge streams shard by shard and checks every row's run number: each way a shard can be
+// wrong is refused with the folder and the run named, and nothing is written.
+TEST(Sweep, MergeNamesMissingRunsAndBrokenShards) {
+  const fs::path dir = test::scratch("sweep_merge_errors");
+  std::string out;
+  for (const char* i : {"0", "1"}) {
+    ASSERT_EQ(test::run_wmm_sim("sweep " + kSmall + " --out " + (dir / ("s" + std::string(i))).string() + " --jobs 2 -q --shard " +
+                                    i + "/2", out, dir), 0) << out;
+  }
+  fs::create_directories(dir / "unfinished");  // a task that never wrote its results
+  const std::string s0 = (dir / "s0").string(), s1 = (dir / "s1").string();
+  const auto merge = [&](const std::string& dirs) {
+    fs::remove_all(dir / "m");
+    const int rc = test::run_wmm_sim("sweep-merge " + dirs + " --out " + (dir / "m").string(), out, dir);
+    EXPECT_FALSE(fs::exists(dir / "m" / "runs.csv")) << dirs;
+    return rc;
+  };
+  // ci-small has 20 runs: shard 1 of 2 holds the odd ones.
+  EXPECT_EQ(merge(s0 + " " + (dir / "unfinished").string()), 1);
+  EXPECT_NE(out.find("shards hold 10 of the sweep's 20 runs; missing shards: 1/2 (10 runs: 1, 3, 5, ..., 19)"),
+            std::string::npos) << out;
+  EXPECT_NE(out.find("No sweep.json (shard not finished) in: " + (dir / "unfinished").string()), std::string::npos) << out;
+  EXPECT_EQ(merge(s0 + " " + s0), 1);
+  EXPECT_NE(out.find(s0 + ": shard 0 given twice"), std::string::npos) << out;
+
+  // Copies of shard 0 with one thing wrong in runs.csv; its rows are runs 0, 2, 4, ...
+  const std::string csv = test::read_text(dir / "s0" / "runs.csv");
+  std::vector<std::string> lines;
+  for (std::size_t a = 0, b; (b = csv.find('\n', a)) != std::string::npos; a = b + 1) lines.push_back(csv.substr(a, b - a + 1));
+  ASSERT_EQ(lines.size(), 11u);
+  const auto broken = [&](const std::string& name, std::vector<std::string> l) {
+    const fs::path d = dir / name;
+    fs::create_directories(d);
+    fs::copy_file(dir / "s0" / "sweep.json", d / "sweep.json", fs::copy_options::overwrite_existing);
+    std::ofstream(d / "runs.csv", std::ios::binary) << [&] {
+      std::string t;
+      for (const auto& x : l) t += x;
+      return t;
+    }();
+    return d.string();
+  };
+  auto dup = lines;
+  dup.insert(dup.begin() + 3, lines[2]);  // run 2 twice
+  EXPECT_EQ(merge(broken("dup", dup) + " " + s1), 1);
+  EXPECT_NE(out.find("dup/runs.csv: run 2 twice"), std::string::npos) << out;
+  auto gap = lines;
+  gap.erase(gap.begin() + 3);  // run 4 missing
+  EXPECT_EQ(merge(broken("gap", gap) + " " + s1), 1);
+  EXPECT_NE(out.find("gap/runs.csv: run 6 where run 4 belongs"), std::string::npos) << out;
+  auto extra = lines;
+  extra.push_back("20" + lines[1].substr(lines[1].find(',')));
+  EXPECT_EQ(merge(broken("extra", extra) + " " + s1), 1);
+  EXPECT_NE(out.find("extra/runs.csv: run 20 beyond the shard's 10 runs"), std::string::npos) << out;
+  auto short_ = lines;
+  short_.pop_back();  // run 18 missing at the end
+  EXPECT_EQ(merge(broken("short", short_) + " " + s1), 1);
+  EXPECT_NE(out.find("short/runs.csv: ends after 9 rows; run 18 missing"), std::string::npos) << out;
+  auto header = lines;
+  header[0] = "run,k1" + header[0].substr(header[0].find(','));
+  EXPECT_EQ(merge(broken("header", header) + " " + s1), 1);
+  EXPECT_NE(out.find("runs.csv: header differs from " + (dir / "header").string()), std::string::npos) << out;
+  // The copies are faithful: unchanged, the copy merges.
+  EXPECT_EQ(test::run_wmm_sim("sweep-merge " + broken("intact", lines) + " " + s1 + " --out " + (dir / "m").string(), out, dir), 0)
+      << out;
+}
+
 }  // namespace
 }  // namespace wmm::sim

@@ -1,7 +1,7 @@
 # Firmware suite on the m4 build: processor-in-the-loop. The host preset's wmm-pil-compare
 # runs a scenario with the SIL fixed backend and with the wmm_qemu image under QEMU and fails
 # unless every tick's RawOutputs match bit for bit.
-if(NOT WMM_FW_IMAGES)
+if(NOT WMM_ARM_CPU STREQUAL "m4")
   return()
 endif()
 set(_pil_compare ${WMM_HOST_BUILD_DIR}/host_sim/pil/wmm-pil-compare)
@@ -91,6 +91,16 @@ foreach(law paper pe)
   set_tests_properties(pil.log_replays_bit_identically.${law} PROPERTIES TIMEOUT 180 LABELS "qemu;pil;replay"
     PASS_REGULAR_EXPRESSION "PIL run \\(host side\\).*6001 ticks, 17 fields each: outputs match the log bit for bit.*gaps: 0")
 endforeach()
+
+# The PIL report: worst tick in µs on stderr, and nothing at all on stderr with --quiet.
+set(_expect ${CMAKE_SOURCE_DIR}/tests/cli/expect.sh)
+add_test(NAME pil.report_in_microseconds
+  COMMAND bash ${_expect} --rc 0 --has "pil: 6001 ticks in .*worst tick [0-9.]+ µs" --has "wrote .*trace.csv"
+          -- ${_sim} run ${_scenarios}/paper-straight.json --out ${CMAKE_CURRENT_BINARY_DIR}/pil-report --pil --firmware $<TARGET_FILE:wmm_qemu>)
+add_test(NAME pil.quiet_run_prints_nothing_on_stderr
+  COMMAND bash ${_expect} --rc 0 --stderr-empty --has "scenario paper-straight, controller pil" --lacks "pil:"
+          -- ${_sim} run ${_scenarios}/paper-straight.json --out ${CMAKE_CURRENT_BINARY_DIR}/pil-quiet --pil --firmware $<TARGET_FILE:wmm_qemu> --quiet)
+set_tests_properties(pil.report_in_microseconds pil.quiet_run_prints_nothing_on_stderr PROPERTIES TIMEOUT 120 LABELS "qemu;pil")
 
 # The board image's USART1 capture is a flight-recorder log: header + one record per tick.
 add_test(NAME firmware.board_capture_is_a_log

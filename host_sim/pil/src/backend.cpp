@@ -84,8 +84,13 @@ std::string PilBackend::report() const {
   o << "pil: " << s.ticks << " ticks in " << s.wall_seconds << " s = "
     << (s.wall_seconds > 0 ? s.ticks / s.wall_seconds : 0.0) << " ticks/s (" << session_.build_id() << ")";
   if (s.have_firmware_status) {
-    o << "; firmware stack used " << s.firmware.stack_used << " B, worst tick " << s.firmware.worst_tick
-      << " counts of " << s.firmware.counter_hz << " Hz, overruns " << s.firmware.overruns << ", link errors "
+    o << "; firmware stack used " << s.firmware.stack_used << " B, worst tick ";
+    if (s.firmware.counter_hz > 0) {
+      o << 1e6 * s.firmware.worst_tick / s.firmware.counter_hz << " µs";
+    } else {
+      o << s.firmware.worst_tick << " counts (counter rate not reported)";
+    }
+    o << ", overruns " << s.firmware.overruns << ", link errors "
       << s.firmware.link_errors << ", uart overruns " << s.firmware.uart_overruns;
   }
   return o.str();

@@ -8,9 +8,11 @@
 #include <CLI/CLI.hpp>
 
 #include "wmm/pil/backend.hpp"
+#include "wmm/sim/cli.hpp"
 #include "wmm/sim/atomic_file.hpp"
 #include "wmm/sim/backends.hpp"
 #include "wmm/sim/core_config.hpp"
+#include "wmm/sim/progress.hpp"
 #include "wmm/sim/runner.hpp"
 
 namespace {
@@ -20,6 +22,7 @@ using wmm::sim::RawOutputs;
 std::vector<RawOutputs> collect(const wmm::sim::Scenario& sc, wmm::sim::ControllerBackend& b, const char* what) {
   std::vector<RawOutputs> raw;
   wmm::sim::RunOptions opt;
+  opt.on_progress = wmm::sim::progress_on_stderr(std::string("wmm-pil-compare: ") + what);
   opt.on_tick = [&](const wmm::sim::TickInput& in, const wmm::sim::TickOutput& out) {
     if (!out.raw) throw std::runtime_error(std::string(what) + " gave no raw words at tick " + std::to_string(in.tick));
     raw.push_back(*out.raw);
@@ -64,7 +67,7 @@ int main(int argc, char** argv) {
   app.add_option("--inject", inject,
                  "corrupt the host's sensor frame at one tick: drop@TICK, duplicate@TICK or corrupt@TICK "
                  "(the firmware must detect and report it)");
-  CLI11_PARSE(app, argc, argv);
+  if (const int rc = wmm::sim::parse_command_line(app, argc, argv); rc >= 0) return rc;
   opt.transport = transport == "usart" ? wmm::pil::Transport::usart : wmm::pil::Transport::semihost;
   try {
     if (!inject.empty()) opt.inject = wmm::pil::parse_injected_fault(inject);

@@ -13,12 +13,8 @@ namespace wmm::pil {
 sim::TickOutput FirmwareTrace::on_tick(std::uint32_t tick, const std::vector<wire::ErrorReport>& reports,
                                        const std::optional<wire::ActuatorFrame>& frame) {
   for (const wire::ErrorReport& e : reports) {
-    std::string what = "error " + describe(e);
-    if (e.code == wire::ErrorCode::fault) {
-      cause_ = static_cast<fw::Cause>(e.detail);
-      what += std::string(": ") + fw::to_string(cause_);
-    }
-    events_.push_back({tick, what});
+    if (e.code == wire::ErrorCode::fault) cause_ = static_cast<fw::Cause>(e.detail);
+    events_.push_back({tick, "error " + describe(e)});
   }
   if (!frame) {
     sim::TickOutput held = last_;

@@ -19,16 +19,16 @@ wmm::pil::Options& options() {
   return o;
 }
 
-// Prints the PIL figures when the run is over (the runner owns the backend until then).
+// The PIL backend with its figures handed to wmm-sim, which prints them when the run is over.
 class ReportingBackend final : public wmm::sim::ControllerBackend {
  public:
   explicit ReportingBackend(const wmm::sim::Scenario& sc) : pil_(sc, options()) {}
-  ~ReportingBackend() override { std::fprintf(stderr, "%s\n", pil_.report().c_str()); }
   [[nodiscard]] std::string name() const override { return "pil"; }
   wmm::sim::TickOutput step(const wmm::sim::TickInput& in) override { return pil_.step(in); }
   [[nodiscard]] std::string build_id() const override { return pil_.session().build_id(); }
   [[nodiscard]] bool has_supervisor() const override { return pil_.has_supervisor(); }
-  [[nodiscard]] bool can_log() const override { return pil_.can_log(); }
+  [[nodiscard]] std::string log_refusal() const override { return pil_.log_refusal(); }
+  [[nodiscard]] std::string run_report() const override { return pil_.report(); }
   std::vector<wmm::sim::FirmwareEvent> take_events() override { return pil_.take_events(); }
 
  private:

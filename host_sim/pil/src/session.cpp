@@ -19,6 +19,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "wmm/fw/supervisor.hpp"
+
 namespace wmm::pil {
 
 namespace {
@@ -82,23 +84,28 @@ const char* code_name(wire::ErrorCode c) {
     case wire::ErrorCode::bad_config: return "bad config";
     case wire::ErrorCode::unexpected_type: return "unexpected message type";
     case wire::ErrorCode::overrun: return "overrun";
-    case wire::ErrorCode::fault: return "fault";
+    case wire::ErrorCode::fault: return "supervisor stop";
   }
   return "unknown error code";
 }
 
-const char* state_name(std::uint8_t s) {
-  static const char* names[] = {"boot", "idle", "armed", "tracking", "safe_stop", "fault"};
-  return s < 6 ? names[s] : "unknown";
-}
 
 }  // namespace
 
 std::string describe(const wire::ErrorReport& e) {
+  using C = wire::ErrorCode;
   std::ostringstream o;
-  o << code_name(e.code) << " (expected seq " << e.expected_seq << ", got " << e.got_seq << ", detail " << e.detail;
-  if (e.code == wire::ErrorCode::bad_config) o << ": " << core::config_field_name(static_cast<core::ConfigError>(e.detail));
-  o << ")";
+  o << code_name(e.code);
+  switch (e.code) {  // only what the code's fields mean (wmm/wire/messages.hpp)
+    case C::sequence_gap: o << " (expected seq " << e.expected_seq << ", got " << e.got_seq << ": " << e.detail << " lost)"; break;
+    case C::sequence_duplicate: o << " (seq " << e.got_seq << " came twice)"; break;
+    case C::corrupted: o << " (" << e.detail << " decoder errors)"; break;
+    case C::bad_config: o << " (field " << core::config_field_name(static_cast<core::ConfigError>(e.detail)) << ")"; break;
+    case C::unexpected_type: o << " (message type " << e.detail << ")"; break;
+    case C::overrun: o << " (" << e.detail << " overruns so far)"; break;
+    case C::fault: o << " (cause " << fw::to_string(static_cast<fw::Cause>(e.detail)) << ")"; break;
+    case C::none: break;
+  }
   return o.str();
 }
 
@@ -402,7 +409,7 @@ wire::ActuatorFrame Session::step(const wire::SensorFrame& in) {
   if (!wire::decode_payload(f, out)) fail("expected " + what + ", got message type " + std::to_string(int(f.type)));
   if (out.tick != in.tick) fail("actuator frame for tick " + std::to_string(out.tick) + " answered tick " + std::to_string(in.tick));
   if (out.state != 3) {
-    fail("firmware is in state " + std::string(state_name(out.state)) + " at tick " + std::to_string(in.tick) +
+    fail("firmware is in state " + std::string(wire::state_name(out.state)) + " at tick " + std::to_string(in.tick) +
          " (fw_flags 0x" + [&] { std::ostringstream o; o << std::hex << out.fw_flags; return o.str(); }() + ")");
   }
   stats_.wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -411,3 +418,4 @@ wire::ActuatorFrame Session::step(const wire::SensorFrame& in) {
 }
 
 }  // namespace wmm::pil
+

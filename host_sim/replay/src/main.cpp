@@ -13,9 +13,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include "wmm/core/paper_config.hpp"
 #include "wmm/replay/log_io.hpp"
 #include "wmm/replay/replay.hpp"
 #include "wmm/sim/atomic_file.hpp"
+#include "wmm/sim/cli.hpp"
 #include "wmm/sim/quantize.hpp"
 
 #ifndef WMM_REPLAY_PLOT_SCRIPT
@@ -45,11 +47,6 @@ const char* source_name(wire::LogSource s) {
     case wire::LogSource::pil_host: return "PIL run (host side)";
   }
   return "?";
-}
-
-const char* state_name(std::uint8_t s) {
-  static const char* names[] = {"boot", "idle", "armed", "tracking", "safe_stop", "fault"};
-  return s < 6 ? names[s] : "unknown";
 }
 
 std::string build_of(const wire::LogHeader& h) { return std::string(h.build_id.data(), strnlen(h.build_id.data(), h.build_id.size())); }
@@ -117,6 +114,20 @@ void write_trace(const std::string& path, const LogContents& c, const ReplayResu
       o << ',' << (match ? 1 : 0) << '\n';
     }
   });
+}
+
+// Usage errors found before any work: an empty string when the options make sense together.
+std::string check_usage(const ReplayArgs& a) {
+  if (!a.plot.empty() && a.trace.empty()) return "--plot needs --trace (the plot is drawn from the trace)";
+  core::Config probe = core::paper_config();
+  for (const auto& s : a.settings) {
+    try {
+      apply_setting(probe, s);
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+  }
+  return {};
 }
 
 int replay_command(const ReplayArgs& a) {
@@ -188,7 +199,8 @@ int replay_command(const ReplayArgs& a) {
     std::string desc;
     for (const auto& s : a.settings) desc += (desc.empty() ? "" : " ") + s;
     if (!a.wheel_law.empty()) desc += (desc.empty() ? "" : " ") + std::string("wheel_law=") + a.wheel_law;
-    // Validate the settings once before running.
+    // The settings were checked against the paper configuration before any work (check_usage);
+    // against this log's configuration once more, so that a value out of range for it stops here.
     core::Config probe = c.segments.front().header.config;
     for (const auto& s : a.settings) apply_setting(probe, s);
     w.modify = [&a](core::Config& cfg) {
@@ -221,7 +233,6 @@ int replay_command(const ReplayArgs& a) {
     std::cout << "trace: " << a.trace << "\n";
   }
   if (!a.plot.empty()) {
-    if (a.trace.empty()) throw std::invalid_argument("--plot needs --trace (the plot is drawn from the trace)");
     const std::string cmd = "/usr/bin/python3 '" + std::string(WMM_REPLAY_PLOT_SCRIPT) + "' '" + a.trace + "' --out '" + a.plot + "'";
     if (std::system(cmd.c_str()) != 0) throw std::runtime_error("plot failed: " + cmd);
     std::cout << "plot: " << a.plot << "\n";
@@ -292,8 +303,8 @@ int summary_command(const std::string& path) {
   for (const auto& r : c.records) {
     if (r.state != last_state) {
       if (events++ < 50) {
-        std::cout << "  tick " << r.tick << ": state " << (last_state == 0xFF ? "(start)" : state_name(last_state)) << " -> "
-                  << state_name(r.state) << "\n";
+        std::cout << "  tick " << r.tick << ": state " << (last_state == 0xFF ? "(start)" : wire::state_name(last_state)) << " -> "
+                  << wire::state_name(r.state) << "\n";
       }
       last_state = r.state;
     }
@@ -337,7 +348,7 @@ int main(int argc, char** argv) {
   rep->add_option("--ticks-report", ra.ticks_report, "CSV: per tick and field, match or differs");
   rep->add_option("--max-lines", ra.max_lines, "further diverging ticks to list (default 5)");
   std::string dlog, dcsv;
-  auto* dec = app.add_subcommand("decode", "log → CSV with the spec's trace columns that apply (section 7), then the log's own");
+  auto* dec = app.add_subcommand("decode", "log → CSV with the trace columns of docs/control-law.md §7 that apply, then the log's own");
   dec->add_option("log", dlog, "log file")->required();
   dec->add_option("--csv", dcsv, "output CSV")->required();
   std::string slog;
@@ -345,10 +356,15 @@ int main(int argc, char** argv) {
   sum->add_option("log", slog, "log file")->required();
   std::vector<const char*> av{argv[0]};
   for (auto& s : args) av.push_back(s.c_str());
-  try {
-    app.parse(static_cast<int>(av.size()), av.data());
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+  app.footer("Exit status of replay: 0 every output matches, 1 mismatch, 2 stopped at a gap or nothing compared, "
+             "3 unreadable log or a failed command; of every command: " + std::to_string(sim::kUsageError) +
+             " usage error (unknown option, missing or bad value, options that do not go together), before any work.\n");
+  if (const int rc = sim::parse_command_line(app, static_cast<int>(av.size()), av.data()); rc >= 0) return rc;
+  if (*rep) {
+    if (const std::string why = check_usage(ra); !why.empty()) {
+      std::cerr << "wmm-replay: usage error: " << why << "\nRun with --help for more information.\n";
+      return sim::kUsageError;
+    }
   }
   try {
     if (*dec) return decode_command(dlog, dcsv);

@@ -31,9 +31,15 @@ FieldWords fields_of(const core::Outputs& o) {
 double field_value(std::size_t i, std::int64_t raw) { return std::ldexp(static_cast<double>(raw), -kFrac.at(i)); }
 
 std::string describe(const LogGap& g) {
-  std::string s = "missing seq " + std::to_string(g.first_seq) + ".." + std::to_string(g.last_seq) + " (" +
-                  std::to_string(g.frames) + (g.frames == 1 ? " frame)" : " frames)");
-  if (g.ticks_known) s += ", ticks " + std::to_string(g.first_tick) + ".." + std::to_string(g.last_tick);
+  const auto range = [](std::uint32_t a, std::uint32_t b) { return a == b ? std::to_string(a) : std::to_string(a) + ".." + std::to_string(b); };
+  std::string s;
+  if (g.frames == 0) {  // every frame arrived: the writer had no record for these ticks
+    s = "no record for tick" + std::string(g.first_tick == g.last_tick ? " " : "s ") + range(g.first_tick, g.last_tick) +
+        " (no frame lost: the firmware did not run them)";
+  } else {
+    s = "missing seq " + range(g.first_seq, g.last_seq) + " (" + std::to_string(g.frames) + (g.frames == 1 ? " frame lost)" : " frames lost)");
+    if (g.ticks_known) s += ", tick" + std::string(g.first_tick == g.last_tick ? " " : "s ") + range(g.first_tick, g.last_tick);
+  }
   return s + ", before byte offset " + std::to_string(g.offset);
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// The control tick of shared/design/control-law.md section 4, in fixed point.
+// The control tick of docs/control-law.md §4, in fixed point.
 // Plain structs in, plain structs out; nothing here knows about hardware, files or clocks.
 // The data types (Config, Inputs, Outputs, Estimates, Flag) live in interface.hpp.
 #include <array>

@@ -1,6 +1,6 @@
 #pragma once
 // The operating envelope the formats of formats.hpp and types.hpp are sized for, with the paper's
-// gains (k = 1.4, 1.5, 1.7, 1.6, 65, 1.25; γ, γP of section 6; T = 10 ms). Inside it no
+// gains (k = 1.4, 1.5, 1.7, 1.6, 65, 1.25; γ, γP of control-law.md §6; T = 10 ms). Inside it no
 // intermediate saturates (tests/core/envelope_test.cpp drives the core through it: random and
 // corner cases). Largest values seen there (corners) against their format: ω_rw 114 of
 // 128 rad/s (the tightest), θ̇_d 8.9 of 32 rad/s, v_Pd 1.8 of 8 m/s, ω_Pd 4.0 of 32 rad/s.

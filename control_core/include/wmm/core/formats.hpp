@@ -21,7 +21,7 @@ using SpeedProduct = fx::Fixed<30, u::One>;           // ±2 m²/s, 9.3e-10: e4�
 using MixedError = fx::Fixed<28, u::One>;             // ±8, 3.7e-9: e6 − e4·D̂ (as printed)
 using MixedRate = fx::Fixed<24, u::One>;              // ±128, 6e-8: ω_Pd·(e6 − e4·D̂)
 
-// pe identifier (section 4b). Rows 1, 2 of z, W, ε are m/s, row 3 rad/s (or m/s once scaled by
+// pe identifier (control-law.md §4b). Rows 1, 2 of z, W, ε are m/s, row 3 rad/s (or m/s once scaled by
 // D̂); one format serves all rows, so they share the type.
 using PeRate = fx::Fixed<28, u::One>;                 // ±8, 3.7e-9: z, z_f, W, W_f, ε
 using PeParam = fx::Fixed<29, u::One>;                // ±4, 1.9e-9: θ̂ = (ρ̂, κ̂), their bounds

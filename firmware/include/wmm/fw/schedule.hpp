@@ -15,6 +15,11 @@
 
 namespace wmm::fw {
 
+// The board image's scheduler (firmware/board/main.cpp): 1 kHz SysTick, 50 ms watchdog; the
+// host's robot loader checks a period against the same numbers.
+inline constexpr std::uint32_t kBoardSchedulerHz = 1000;
+inline constexpr std::uint32_t kBoardWatchdogMs = 50;
+
 struct ScheduleLimits {
   std::uint32_t scheduler_hz = 1000;  // SysTick rate
   std::uint32_t counter_hz = 0;       // cycle counter rate (the monitor's counts)

@@ -16,7 +16,7 @@ class ClosedLoopWheels {
   ClosedLoopWheels(Enc& enc, Pwm& pwm, const WheelPiConfig& pi) : enc_(enc), pwm_(pwm), pi_{WheelSpeedPi(pi), WheelSpeedPi(pi)} {}
 
   void set_speeds(const std::array<core::WheelRate, 2>& w) {
-    for (std::size_t i = 0; i < 2; ++i) setpoint_[i] = static_cast<float>(w[i].raw()) * (1.0f / 16777216.0f);
+    for (std::size_t i = 0; i < 2; ++i) setpoint_[i] = static_cast<float>(w[i].raw()) * kRadPerSecondPerLsb;
     braked_ = false;
   }
   void brake() { braked_ = true; }
@@ -41,6 +41,9 @@ class ClosedLoopWheels {
   }
 
  private:
+  // One lsb of core::WheelRate in rad/s (2^-kFrac: exact in float).
+  static constexpr float kRadPerSecondPerLsb = 1.0f / static_cast<float>(1u << core::WheelRate::kFrac);
+
   Enc& enc_;
   Pwm& pwm_;
   std::array<WheelSpeedPi, 2> pi_;

@@ -31,6 +31,19 @@ constexpr std::uint8_t kValidJoints = 1u << 1;    // joint angles read back from
 constexpr std::uint8_t kValidEncoders = 1u << 2;  // wheel encoder counts are current
 constexpr std::uint8_t kValidAll = kValidSeam | kValidJoints | kValidEncoders;
 
+// Name of the supervisor state byte of Hello, ActuatorFrame and LogRecord (fw::State's values).
+constexpr const char* state_name(std::uint8_t state) {
+  switch (state) {
+    case 0: return "boot";
+    case 1: return "idle";
+    case 2: return "armed";
+    case 3: return "tracking";
+    case 4: return "safe_stop";
+    case 5: return "fault";
+    default: return "unknown";
+  }
+}
+
 struct Hello {
   std::array<char, 24> build_id{};  // NUL-padded, e.g. "wmm_qemu 0.1.0 24209d8"
   std::uint8_t configured = 0;

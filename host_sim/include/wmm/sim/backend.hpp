@@ -11,7 +11,7 @@
 
 namespace wmm::sim {
 
-// What the controller receives at t_k (section 4 of the control-law spec), in SI units.
+// What the controller receives at t_k (control-law.md §4), in SI units.
 struct TickInput {
   std::uint32_t tick = 0;
   std::array<double, 3> theta{};  // joint angles, rad
@@ -52,7 +52,7 @@ struct TickOutput {
 // Something the firmware reported (sitl, pil): an ErrorReport or a supervisor state change.
 struct FirmwareEvent {
   std::uint32_t tick = 0;
-  std::string what;    // "state safe_stop (sensor_invalid)", "error corrupted (detail 1)", ...
+  std::string what;    // "state safe_stop (sensor_invalid)", "error corrupted frames (1 decoder errors)", ...
 };
 
 class ControllerBackend {
@@ -69,9 +69,12 @@ class ControllerBackend {
   // The firmware's own flight-recorder record of the last tick (wire/log.hpp: what its core
   // saw, e.g. a held seam reading), where the backend can see it (sitl); none otherwise.
   [[nodiscard]] virtual std::optional<wire::LogRecord> log_record() const { return std::nullopt; }
-  // False when the host cannot write a faithful log for this run (a PIL fault run: the image's
-  // inputs after ride-through are not visible to the host).
-  [[nodiscard]] virtual bool can_log() const { return true; }
+  // Why the host cannot write a faithful flight-recorder log of this run (empty: it can), checked
+  // before the run starts.
+  [[nodiscard]] virtual std::string log_refusal() const { return {}; }
+  // What the backend has to say when the run is over (PIL: ticks/s and the firmware's status);
+  // printed unless --quiet.
+  [[nodiscard]] virtual std::string run_report() const { return {}; }
 };
 
 }  // namespace wmm::sim

@@ -15,6 +15,21 @@
 
 namespace wmm::sim {
 
+// The exit status of every host program for a usage error (unknown option, missing value,
+// bad value): EX_USAGE of sysexits.h, apart from each program's own result codes.
+inline constexpr int kUsageError = 64;
+
+// Parses the command line. Returns -1 when the program should go on; otherwise the status to exit
+// with after CLI11 printed the help (0) or the usage error (kUsageError).
+inline int parse_command_line(CLI::App& app, int argc, const char* const* argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : kUsageError;
+  }
+  return -1;
+}
+
 using RunOptionsHook = std::function<void(CLI::App& run, std::string& controller)>;
 
 void register_run_options(RunOptionsHook hook);

@@ -1,6 +1,6 @@
 #pragma once
-// Double-precision reference of the control tick (spec section 4, wheel laws paper, pe of
-// section 4b, frozen), written from the spec, independent of the fixed-point core.
+// Double-precision reference of the control tick (control-law.md §4, wheel laws paper, pe of
+// §4b, frozen), written from the specification, independent of the fixed-point core.
 #include <array>
 #include <cstdint>
 
@@ -15,6 +15,9 @@ class DoubleController final : public ControllerBackend {
 
   [[nodiscard]] std::string name() const override { return "double"; }
   TickOutput step(const TickInput& in) override;
+  [[nodiscard]] std::string log_refusal() const override {
+    return "the log holds the fixed-point words the core computed: use -c fixed, sitl or pil, not double";
+  }
 
   // Ticks on which the pe projection clipped ρ̂ or κ̂ (section 4b step 5).
   [[nodiscard]] std::uint32_t pe_clips() const { return pe_clips_; }

@@ -1,5 +1,5 @@
 #pragma once
-// Arm and platform geometry of spec section 1, in double precision.
+// Arm and platform geometry of control-law.md §1, in double precision.
 #include <array>
 #include <cmath>
 #include <numbers>

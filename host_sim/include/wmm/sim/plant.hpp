@@ -1,5 +1,5 @@
 #pragma once
-// The ideal plant of spec section 5: actuators track their set-points exactly, the platform
+// The ideal plant of control-law.md §5: actuators track their set-points exactly, the platform
 // moves with the TRUE wheel radius and wheelbase, the torch pose uses the TRUE link lengths.
 #include "wmm/sim/kinematics.hpp"
 #include "wmm/sim/scenario.hpp"
@@ -22,7 +22,7 @@ struct TorchPose {
   double X = 0, Y = 0, Phi = 0;  // Phi continuous
 };
 
-// Seam error of spec section 3 (eq. 5) in the torch frame; e3 wrapped.
+// Seam error of control-law.md §3 (eq. 5) in the torch frame; e3 wrapped.
 struct SeamError {
   double e1 = 0, e2 = 0, e3 = 0;
 };
@@ -48,7 +48,7 @@ class Plant {
   int substeps_;
 };
 
-// Initial state of spec section 6: Φ_P from the torch heading and joints, P from the torch
+// Initial state of control-law.md §6: Φ_P from the torch heading and joints, P from the torch
 // position minus the rotated arm tip (true link lengths).
 [[nodiscard]] PlantState initial_state(const Scenario& sc);
 

@@ -1,5 +1,5 @@
 #pragma once
-// Plant and controller in lockstep (spec sections 4, 5, 7): one trace row per tick k = 0..N,
+// Plant and controller in lockstep (control-law.md §4, §5, §7): one trace row per tick k = 0..N,
 // sampled before the tick's outputs are applied, and a summary of the run.
 #include <array>
 #include <functional>
@@ -30,7 +30,7 @@ struct TraceRow {
   std::uint32_t fw_flags = 0;   // extra: wire::kFw* bits of the tick's actuator frame
 };
 
-// Column names, spec section 7 order first, then the extras.
+// Column names, control-law.md §7 order first, then the extras.
 [[nodiscard]] const std::array<const char*, 36>& trace_columns();
 
 struct ErrorStats {

@@ -1,5 +1,5 @@
 #pragma once
-// A `wmm-scenario/1` or `wmm-scenario/2` file (control-law spec section 7), loaded strictly:
+// A `wmm-scenario/1` or `wmm-scenario/2` file (control-law.md §7), loaded strictly:
 // every key checked, angles converted from degrees, defaults filled in for the optional keys.
 // Version 2 adds the optional `models` block (sensor and actuator models, docs/scenarios.md);
 // every model key defaults to the ideal plant, and version 1 means exactly the ideal plant.
@@ -41,8 +41,22 @@ struct PeParams {
   double lo = 0.7, hi = 1.4;
 };
 
+// The core's robustness options in SI units (core::Robustness; all off: the paper law exactly).
+// Scenarios without a robot file have them all off; a robot file (docs/robot.md) may set them.
+struct RobustnessOptions {
+  bool project_links = false;
+  double link_min = 0.05, link_max = 1.0;  // m
+  bool singularity_guard = false;
+  double sin_theta2_min = 0.05;
+  bool limit_joint_rates = false;
+  double joint_rate_max = 2.0;  // rad/s
+  bool limit_wheel_rates = false;
+  double wheel_rate_max = 60.0;  // rad/s
+  [[nodiscard]] bool any() const { return project_links || singularity_guard || limit_joint_rates || limit_wheel_rates; }
+};
+
 // Sensor and actuator models of `wmm-scenario/2` (host_sim/include/wmm/sim/models.hpp runs them).
-// Every default is the ideal plant of spec section 5.
+// Every default is the ideal plant of control-law.md §5.
 struct Models {
   // Wheel motors: first-order speed response to duty, driven by the firmware's inner PI loop
   // (fw::WheelSpeedPi) on encoder counts. time_constant == 0: no motor model, the wheel turns at
@@ -148,6 +162,8 @@ struct Scenario {
     std::array<double, 3> links{};
     double wheel_radius = 0, half_wheelbase = 0;
   } estimates;
+  RobustnessOptions robustness;  // from a robot file only (all off otherwise)
+  std::string robot_file;        // the robot file the controller settings came from ("" = inline)
 
   Models models;  // wmm-scenario/2 only; all ideal for version 1
   std::vector<Fault> faults;  // wmm-scenario/2 only; none for version 1

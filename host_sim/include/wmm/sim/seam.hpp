@@ -1,5 +1,5 @@
 #pragma once
-// Seam geometry (spec section 7): lines and arcs joined tangentially, evaluated exactly at
+// Seam geometry (control-law.md §7): lines and arcs joined tangentially, evaluated exactly at
 // an arc length, and the moving reference point on it.
 #include <vector>
 

@@ -21,6 +21,9 @@ struct SweepVariable {
   bool relative = false;       // value = nominal × sample (add: false → value = sample, or nominal + sample for offsets)
 };
 
+// "grid", "uniform" or "normal", as in the sweep file.
+const char* to_string(SweepVariable::Kind kind);
+
 struct SweepSpec {
   std::string file;
   Scenario base;

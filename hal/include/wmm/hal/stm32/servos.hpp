@@ -7,8 +7,8 @@
 
 #include "wmm/core/types.hpp"
 #include "wmm/hal/roles.hpp"
-#include "wmm/hal/stm32/encoders.hpp"
 #include "wmm/hal/stm32/regs.hpp"
+#include "wmm/hal/stm32/timer_bits.hpp"
 
 namespace wmm::hal::stm32 {
 

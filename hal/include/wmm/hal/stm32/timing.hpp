@@ -3,8 +3,8 @@
 // which does not model the DWT).
 #include <cstdint>
 
-#include "wmm/hal/stm32/encoders.hpp"
 #include "wmm/hal/stm32/regs.hpp"
+#include "wmm/hal/stm32/timer_bits.hpp"
 
 namespace wmm::hal::stm32 {
 

@@ -25,7 +25,10 @@ class PilBackend final : public sim::ControllerBackend {
   [[nodiscard]] std::string name() const override { return "pil"; }
   sim::TickOutput step(const sim::TickInput& in) override;
   [[nodiscard]] bool has_supervisor() const override { return true; }
-  [[nodiscard]] bool can_log() const override { return !session_.options().fault_run; }
+  [[nodiscard]] std::string log_refusal() const override {
+    return session_.options().fault_run ? "the host cannot see what the image under QEMU used in a fault run; use -c sitl (the same firmware code) for a fault run's log"
+                                        : "";
+  }
   std::vector<sim::FirmwareEvent> take_events() override { return trace_.take_events(); }
   [[nodiscard]] const Session& session() const { return session_; }
 

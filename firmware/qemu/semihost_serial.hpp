@@ -1,14 +1,14 @@
 #pragma once
-// SerialLink over ARM semihosting (QEMU only): bytes come from and go to host files, typically
-// FIFOs the PIL host created. About 100× the USART model's throughput, because a whole frame
-// moves per call. read() blocks inside QEMU until the host writes; fine for lockstep.
+// The QEMU image's SerialLink over ARM semihosting (firmware/rt): bytes come from and go to host
+// files, typically FIFOs the PIL host created. About 100× the USART model's throughput, because a
+// whole frame moves per call. read() blocks inside QEMU until the host writes; fine for lockstep.
 #include <array>
 #include <cstddef>
 #include <cstdint>
 
 #include "semihosting.hpp"
 
-namespace wmm::hal {
+namespace wmm::fw {
 
 class SemihostSerial {
  public:
@@ -36,4 +36,4 @@ class SemihostSerial {
   std::size_t pos_ = 0, len_ = 0;
 };
 
-}  // namespace wmm::hal
+}  // namespace wmm::fw
