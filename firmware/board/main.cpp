@@ -105,17 +105,16 @@ int main() {
                                st::block<st::Reg>(st::addr::kDemcr));
   cycles.start();
   static hal::HostLink<st::Usart<>> link(host_uart);
-  fw::SupervisorLimits limits;
-  limits.auto_start = false;  // the operator starts the weld (a config frame re-arms)
-  limits.arm_ticks = 50;      // 0.5 s of valid sensors before tracking may start
-  static fw::ControlApp<BoardHal> app(board, limits);
   // Until the host sends another config: the paper's robot with the wheel law that converges
-  // (robots/paper.json).
-  core::Config config = core::paper_config(core::WheelLaw::pe);
-  app.configure(config);
+  // and the board's own limits (robots/paper.json); the operator starts the weld.
+  wire::BoardConfig config{core::paper_config(core::WheelLaw::pe), wire::BoardLimits{}};
+  static fw::ControlApp<BoardHal> app(board, fw::supervisor_limits(config.limits));
+  app.configure(config.core);
+  app.set_limits(config.limits);
+  board.wheels.set_encoder_checks(fw::encoder_checks(config.limits));
 
   fw::PeriodicSchedule schedule({kInnerHz, g_clock.sysclk_hz, kWatchdogMs});
-  (void)schedule.set_period(config.period);  // 10 ms: whole ms, covered by the watchdog
+  (void)schedule.set_period(config.core.period);  // 10 ms: whole ms, covered by the watchdog
   fw::TickMonitor& monitor = schedule.monitor();
 
   static st::SysTickTimer<> tick(st::block<st::SysTickRegs>(st::addr::kSysTick), g_clock.sysclk_hz);
@@ -134,7 +133,7 @@ int main() {
     h.config = c;
     link.send(h);
   };
-  send_log_header(config);
+  send_log_header(config.core);
 
   std::uint32_t ticks = 0;
   fw::OperatorRequests operator_requests;  // start/stop/clear from USART1 (wire::OperatorCommand)
@@ -143,15 +142,20 @@ int main() {
     switch (link.poll()) {
       case hal::LinkEvent::config: {
         if (app.supervisor().state() == fw::State::tracking) break;  // never swap the law mid-weld
-        core::ConfigError err = core::validate(link.config());
-        if (err == core::ConfigError::kOk) err = schedule.set_period(link.config().period);
-        if (err != core::ConfigError::kOk) {  // telemetry only: the board keeps its config
-          link.send(wire::ErrorReport{wire::ErrorCode::bad_config, 0, 0, static_cast<std::uint32_t>(err)});
+        wire::ErrorReport refusal = fw::config_refusal(link.config());
+        if (refusal.code == wire::ErrorCode::none) {
+          const core::ConfigError err = schedule.set_period(link.config().core.period);
+          if (err != core::ConfigError::kOk) refusal = {wire::ErrorCode::bad_config, 0, 0, static_cast<std::uint32_t>(err)};
+        }
+        if (refusal.code != wire::ErrorCode::none) {  // telemetry only: the board keeps its config
+          link.send(refusal);
           break;
         }
         config = link.config();
-        app.configure(config);
-        send_log_header(config);
+        app.configure(config.core);
+        app.set_limits(config.limits);
+        board.wheels.set_encoder_checks(fw::encoder_checks(config.limits));
+        send_log_header(config.core);
         operator_requests.on_start();  // a config from the operator's station means "weld with this"
         break;
       }

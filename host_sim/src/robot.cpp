@@ -90,7 +90,12 @@ void check_words(const Robot& r) {
   fits<Unit>(r, "/robustness/sin_theta2_min", r.robustness.sin_theta2_min);
   fits<Rate>(r, "/robustness/joint_rate_max_rad_s", r.robustness.joint_rate_max);
   fits<WheelRate>(r, "/robustness/wheel_rate_max_rad_s", r.robustness.wheel_rate_max);
+  fits<Angle>(r, "/supervisor/reach_limit_rad", r.supervisor.reach_limit);
+  fits<Angle>(r, "/supervisor/following_limit_rad", r.supervisor.following_limit);
+  fits<WheelRate>(r, "/supervisor/encoder_stuck_min_speed_rad_s", r.supervisor.encoder_stuck_min_speed);
 }
+
+
 
 // Where a core::validate verdict points in the file, and what the core needs there.
 struct Refusal {
@@ -125,6 +130,22 @@ Refusal refusal(core::ConfigError e) {
   return {"", "is refused"};
 }
 
+// Where a wire::validate(BoardLimits) verdict points in the file, and what the board needs there.
+Refusal limits_refusal(wire::LimitsError e) {
+  using E = wire::LimitsError;
+  switch (e) {
+    case E::kReachLimit: return {"/supervisor/reach_limit_rad", "must be in (0, 0.3] rad as a fixed-point angle"};
+    case E::kFollowingLimit: return {"/supervisor/following_limit_rad", "must be in (0, 0.3] rad as a fixed-point angle"};
+    case E::kEncoderGlitchCounts: return {"/supervisor/encoder_glitch_counts", "must be >= 1"};
+    case E::kEncoderGlitchPeriods: return {"/supervisor/encoder_glitch_periods", "must be >= 1"};
+    case E::kEncoderStuckPeriods: return {"/supervisor/encoder_stuck_periods", "must be >= 1"};
+    case E::kEncoderStuckMinSpeed: return {"/supervisor/encoder_stuck_min_speed_rad_s", "must be > 0 as a fixed-point wheel rate"};
+    case E::kOk:
+    case E::kSwitches: break;
+  }
+  return {"/supervisor", "is refused"};
+}
+
 void check_board(const Robot& r) {
   check_words(r);
   const core::Config c = core_config(r);
@@ -133,6 +154,12 @@ void check_board(const Robot& r) {
     const Refusal why = refusal(err);
     throw ScenarioError(r.file + ": " + why.pointer + ": the board refuses it (core::validate, field " +
                         core::config_field_name(err) + "): " + why.need);
+  }
+  const wire::LimitsError limits_err = wire::validate(board_limits(r));
+  if (limits_err != wire::LimitsError::kOk) {
+    const Refusal why = limits_refusal(limits_err);
+    throw ScenarioError(r.file + ": " + why.pointer + ": the board refuses it (wire::validate, field " +
+                        wire::limits_field_name(limits_err) + "): " + why.need);
   }
   fw::PeriodicSchedule schedule({fw::kBoardSchedulerHz, 0, fw::kBoardWatchdogMs});
   if (schedule.set_period(c.period) != core::ConfigError::kOk) {
@@ -162,6 +189,25 @@ Robot parse_robot(const std::string& text, const std::string& file, bool board_c
   if (root.has("supervisor")) supervisor_keys(root.at("supervisor"), r.supervisor);
   if (board_checks) check_board(r);
   return r;
+}
+
+wire::BoardLimits board_limits(const Robot& r) {
+  const SupervisorSettings& s = r.supervisor;
+  wire::BoardLimits l;
+  l.auto_start = s.auto_start;
+  l.arm_ticks = s.arm_ticks;
+  l.seam_ride_through_ticks = s.seam_ride_through_ticks;
+  l.reach_limit = to_fixed<core::Angle>(s.reach_limit, "supervisor.reach_limit_rad");
+  l.max_reach_ticks = s.max_reach_ticks;
+  l.following_limit = to_fixed<core::Angle>(s.following_limit, "supervisor.following_limit_rad");
+  l.max_following_ticks = s.max_following_ticks;
+  l.max_saturated_ticks = s.max_saturated_ticks;
+  l.max_singular_ticks = s.max_singular_ticks;
+  l.encoder_glitch_counts = s.encoder_glitch_counts;
+  l.encoder_glitch_periods = s.encoder_glitch_periods;
+  l.encoder_stuck_periods = s.encoder_stuck_periods;
+  l.encoder_stuck_min_speed = to_fixed<core::WheelRate>(s.encoder_stuck_min_speed, "supervisor.encoder_stuck_min_speed_rad_s");
+  return l;
 }
 
 Robot load_robot(const std::string& path, bool board_checks) { return parse_robot(read_text(path), path, board_checks); }

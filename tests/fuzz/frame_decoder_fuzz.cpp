@@ -17,7 +17,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (w::payload_size(static_cast<std::uint8_t>(f.type)) != f.size) std::abort();
     switch (f.type) {
       case w::MsgType::hello: { w::Hello m; (void)w::decode_payload(f, m); break; }
-      case w::MsgType::config: { wmm::core::Config m; (void)w::decode_payload(f, m); break; }
+      case w::MsgType::config: { w::BoardConfig m; (void)w::decode_payload(f, m); break; }
       case w::MsgType::sensor: { w::SensorFrame m; (void)w::decode_payload(f, m); break; }
       case w::MsgType::actuator: { w::ActuatorFrame m; (void)w::decode_payload(f, m); break; }
       case w::MsgType::error: { w::ErrorReport m; (void)w::decode_payload(f, m); break; }

@@ -55,13 +55,16 @@ w::SensorFrame sensor(std::uint32_t tick) {
 TEST(HostLink, ConfigThenSensorFramesInOrder) {
   FakeSerial s;
   hal::HostLink<FakeSerial> link(s);
-  wmm::core::Config c;
-  c.wheel_law = wmm::core::WheelLaw::pe;
+  w::BoardConfig c;
+  c.core.wheel_law = wmm::core::WheelLaw::pe;
+  c.limits.arm_ticks = 12;
+  c.limits.following_limit = wmm::core::Angle::from(0.04);
   queue(s, c, 0);
   queue(s, sensor(0), 1);
   queue(s, sensor(1), 2);
   EXPECT_EQ(link.poll(), hal::LinkEvent::config);
-  EXPECT_EQ(link.config().wheel_law, wmm::core::WheelLaw::pe);
+  EXPECT_EQ(link.config().core.wheel_law, wmm::core::WheelLaw::pe);
+  EXPECT_EQ(link.config().limits, c.limits);
   EXPECT_EQ(link.poll(), hal::LinkEvent::sensor);
   EXPECT_EQ(link.sensor().tick, 0u);
   EXPECT_EQ(link.poll(), hal::LinkEvent::sensor);
@@ -129,14 +132,17 @@ TEST(HostLink, WrongDirectionMessageIsReported) {
 }
 
 namespace {
-// A config frame whose byte at `index` of the payload is `value`, with a valid CRC.
-void queue_spoilt_config(FakeSerial& s, std::size_t index, std::uint8_t value) {
+// A config frame whose byte at `index` of the payload is `value`, with a valid CRC; of wire
+// version `version` and `size` payload bytes (a version-2 Config was the core's words alone).
+void queue_spoilt_config(FakeSerial& s, std::size_t index, std::uint8_t value, std::uint8_t version = w::kWireVersion,
+                         std::size_t size = w::kConfigSize) {
   std::vector<std::uint8_t> buf(w::kMaxEncoded);
-  std::vector<std::uint8_t> raw{w::kWireVersion, static_cast<std::uint8_t>(w::MsgType::config), 0, 0};
+  std::vector<std::uint8_t> raw{version, static_cast<std::uint8_t>(w::MsgType::config), 0, 0};
   std::vector<std::uint8_t> payload(w::kConfigSize);
   w::ByteWriter pw(payload.data(), payload.size());
-  w::pack(pw, wmm::core::Config{});
-  payload[index] = value;
+  w::pack(pw, w::BoardConfig{});
+  payload.resize(size);
+  if (index < size) payload[index] = value;
   raw.insert(raw.end(), payload.begin(), payload.end());
   const std::uint16_t crc = w::crc16(raw.data(), raw.size());
   raw.push_back(static_cast<std::uint8_t>(crc));
@@ -150,7 +156,7 @@ void queue_spoilt_config(FakeSerial& s, std::size_t index, std::uint8_t value) {
 TEST(HostLink, BadConfigIsReportedNotAppliedWithTheFieldIndex) {
   FakeSerial s;
   hal::HostLink<FakeSerial> link(s);
-  queue_spoilt_config(s, w::kConfigSize - 2, 7);  // wheel law 7
+  queue_spoilt_config(s, w::kCoreConfigSize - 2, 7);  // wheel law 7
   EXPECT_EQ(link.poll(), hal::LinkEvent::none);
   const auto r = reports_in(s.tx);
   ASSERT_EQ(r.size(), 1u);
@@ -161,12 +167,39 @@ TEST(HostLink, BadConfigIsReportedNotAppliedWithTheFieldIndex) {
 TEST(HostLink, BadConfigSwitchBitsReportTheSwitchesField) {
   FakeSerial s;
   hal::HostLink<FakeSerial> link(s);
-  queue_spoilt_config(s, w::kConfigSize - 1, 0x30);
+  queue_spoilt_config(s, w::kCoreConfigSize - 1, 0x30);
   EXPECT_EQ(link.poll(), hal::LinkEvent::none);
   const auto r = reports_in(s.tx);
   ASSERT_EQ(r.size(), 1u);
   EXPECT_EQ(r[0].code, w::ErrorCode::bad_config);
   EXPECT_EQ(r[0].detail, static_cast<std::uint32_t>(wmm::core::ConfigError::kSwitches));
+}
+
+TEST(HostLink, BadLimitsFlagByteReportsTheLimitsField) {
+  FakeSerial s;
+  hal::HostLink<FakeSerial> link(s);
+  queue_spoilt_config(s, w::kCoreConfigSize, 2);  // auto_start = 2
+  EXPECT_EQ(link.poll(), hal::LinkEvent::none);
+  const auto r = reports_in(s.tx);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(r[0].code, w::ErrorCode::bad_limits);
+  EXPECT_EQ(r[0].detail, static_cast<std::uint32_t>(w::LimitsError::kSwitches));
+}
+
+TEST(HostLink, ConfigOfTheOldWireVersionIsRefusedNamingBothVersions) {
+  FakeSerial s;
+  hal::HostLink<FakeSerial> link(s);
+  queue_spoilt_config(s, 0, 0, /*version=*/2, /*size=*/w::kCoreConfigSize);  // a version-2 station's Config
+  EXPECT_EQ(link.poll(), hal::LinkEvent::none);
+  const auto r = reports_in(s.tx);
+  ASSERT_EQ(r.size(), 1u);  // one report saying why, not also "corrupted"
+  EXPECT_EQ(r[0].code, w::ErrorCode::wire_version);
+  EXPECT_EQ(r[0].detail >> 8u, 3u);     // the firmware's version
+  EXPECT_EQ(r[0].detail & 0xFFu, 2u);   // the frame's
+  // A later good frame is taken (the link is faulted for lockstep images, which stop).
+  queue(s, sensor(0), 1);
+  EXPECT_EQ(link.poll(), hal::LinkEvent::sensor);
+  EXPECT_TRUE(link.fault());
 }
 
 TEST(SeamLink, ReadingExpiresAfterMaxAgeTicks) {

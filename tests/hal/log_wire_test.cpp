@@ -118,11 +118,12 @@ TEST(LogWire, RoundTripOfEveryMessageType) {
   hello.state = 3;
   EXPECT_EQ(round_trip(hello, 1), hello);
 
-  const core::Config c = sample_config();
-  const core::Config cb = round_trip(c, 2);
+  const w::BoardConfig c{sample_config(), w::BoardLimits{}};
+  const w::BoardConfig cb = round_trip(c, 2);
+  EXPECT_EQ(cb.limits, c.limits);
   w::LogHeader ha, hb;
-  ha.config = c;
-  hb.config = cb;
+  ha.config = c.core;
+  hb.config = cb.core;
   EXPECT_EQ(ha, hb);
 
   w::SensorFrame s;

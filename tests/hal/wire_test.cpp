@@ -90,7 +90,7 @@ core::Config sample_config() {
 }
 
 bool same_config(const core::Config& a, const core::Config& b) {
-  Bytes pa(w::kConfigSize), pb(w::kConfigSize);
+  Bytes pa(w::kCoreConfigSize), pb(w::kCoreConfigSize);
   w::ByteWriter wa(pa.data(), pa.size()), wb(pb.data(), pb.size());
   w::pack(wa, a);
   w::pack(wb, b);
@@ -153,8 +153,11 @@ TEST(Wire, PayloadSizesMatchPacking) {
   w::pack(a, w::Hello{});
   EXPECT_EQ(a.size(), w::kHelloSize);
   w::ByteWriter b(buf.data(), buf.size());
-  w::pack(b, core::Config{});
+  w::pack(b, w::BoardConfig{});
   EXPECT_EQ(b.size(), w::kConfigSize);
+  w::ByteWriter b2(buf.data(), buf.size());
+  w::pack(b2, core::Config{});
+  EXPECT_EQ(b2.size(), w::kCoreConfigSize);
   w::ByteWriter c(buf.data(), buf.size());
   w::pack(c, w::SensorFrame{});
   EXPECT_EQ(c.size(), w::kSensorSize);
@@ -193,10 +196,17 @@ TEST(Wire, RoundTripEveryType) {
   ASSERT_TRUE(w::decode_payload(dec.frame(), h2));
   EXPECT_EQ(h2, h);
 
-  const core::Config c = sample_config();
-  ASSERT_EQ(feed(dec, frame_of(c, 1)), 1);
-  core::Config c2;
-  ASSERT_TRUE(w::decode_payload(dec.frame(), c2));
+  w::BoardConfig bc{sample_config(), w::lockstep_limits()};
+  bc.limits.max_following_ticks = 17;
+  bc.limits.encoder_stuck_min_speed = core::WheelRate::from(0.125);
+  ASSERT_EQ(feed(dec, frame_of(bc, 1)), 1);
+  w::BoardConfig bc2;
+  ASSERT_TRUE(w::decode_payload(dec.frame(), bc2));
+  EXPECT_EQ(bc2.limits, bc.limits);
+  EXPECT_TRUE(bc2.limits.auto_start);
+  EXPECT_EQ(bc2.limits.max_following_ticks, 17);
+  const core::Config& c = bc.core;
+  const core::Config& c2 = bc2.core;
   EXPECT_TRUE(same_config(c, c2));
   EXPECT_EQ(c2.wheel_law, core::WheelLaw::pe);
   EXPECT_TRUE(c2.robustness.limit_wheel_rates);
@@ -236,15 +246,21 @@ TEST(Wire, RoundTripEveryType) {
 TEST(Wire, ConfigWithUnknownWheelLawIsRefused) {
   Bytes buf(w::kConfigSize);
   w::ByteWriter wr(buf.data(), buf.size());
-  w::pack(wr, sample_config());
-  buf[w::kConfigSize - 2] = 3;  // wheel law byte
+  w::pack(wr, w::BoardConfig{sample_config(), {}});
+  w::BoardConfig c;
+  w::ByteReader r0(buf.data(), buf.size());
+  EXPECT_TRUE(w::unpack(r0, c));
+  buf[w::kCoreConfigSize - 2] = 3;  // wheel law byte
   w::ByteReader r(buf.data(), buf.size());
-  core::Config c;
   EXPECT_FALSE(w::unpack(r, c));
-  buf[w::kConfigSize - 2] = 0;
-  buf[w::kConfigSize - 1] = 0x10;  // unknown switch bit
+  buf[w::kCoreConfigSize - 2] = 0;
+  buf[w::kCoreConfigSize - 1] = 0x10;  // unknown switch bit
   w::ByteReader r2(buf.data(), buf.size());
   EXPECT_FALSE(w::unpack(r2, c));
+  buf[w::kCoreConfigSize - 1] = 0;
+  buf[w::kCoreConfigSize] = 2;  // auto_start neither 0 nor 1
+  w::ByteReader r3(buf.data(), buf.size());
+  EXPECT_FALSE(w::unpack(r3, c));
 }
 
 TEST(Wire, TruncationAtEveryOffsetIsRejectedAndResyncs) {
@@ -281,6 +297,14 @@ TEST(Wire, EachErrorKindIsCounted) {
   w::FrameDecoder dec;
   EXPECT_EQ(feed(dec, frame_of(sample_sensor(), 1, /*version=*/static_cast<std::uint8_t>(w::kWireVersion + 1))), 0);
   EXPECT_EQ(dec.errors().version, 1u);
+  EXPECT_EQ(dec.errors().last_version, w::kWireVersion + 1);
+  // A log reader takes the older log versions; a link does not.
+  w::FrameDecoder log_dec{w::kOldestLogVersion};
+  EXPECT_EQ(feed(log_dec, frame_of(sample_sensor(), 1, w::kOldestLogVersion)), 1);
+  EXPECT_EQ(feed(log_dec, frame_of(sample_sensor(), 2, static_cast<std::uint8_t>(w::kOldestLogVersion - 1))), 0);
+  EXPECT_EQ(feed(dec, frame_of(sample_sensor(), 2, w::kOldestLogVersion)), 0);
+  EXPECT_EQ(dec.errors().version, 2u);
+  EXPECT_EQ(dec.errors().last_version, w::kOldestLogVersion);
 
   // A valid CRC over an unknown type, and over a known type with the wrong payload size.
   auto raw_frame = [](std::uint8_t type, std::size_t payload) {

@@ -2,6 +2,7 @@
 // the images (ARM) and by the tests (not linted), so clang-tidy and cppcheck see them here,
 // instantiated with the backends the board and QEMU images use. tools/lint fails if a header
 // under hal/include or firmware/include is missing from this list.
+#include "wmm/fw/board_limits.hpp"
 #include "wmm/fw/build_id.hpp"
 #include "wmm/fw/control_app.hpp"
 #include "wmm/fw/input_checks.hpp"
@@ -26,6 +27,7 @@
 #include "wmm/hal/stm32/timing.hpp"
 #include "wmm/hal/stm32/usart.hpp"
 #include "wmm/hal/stm32/wheel_pwm.hpp"
+#include "wmm/wire/board_limits.hpp"
 #include "wmm/wire/bytes.hpp"
 #include "wmm/wire/cobs.hpp"
 #include "wmm/wire/crc16.hpp"

@@ -10,7 +10,7 @@
 #include "sim_test_util.hpp"
 #include "wmm/core/envelope.hpp"
 #include "wmm/core/paper_config.hpp"
-#include "wmm/fw/input_checks.hpp"
+#include "wmm/fw/board_limits.hpp"
 #include "wmm/fw/supervisor.hpp"
 #include "wmm/fw/wheel_pi.hpp"
 #include "wmm/sim/core_config.hpp"
@@ -28,8 +28,8 @@ const std::string kRobots = std::string(WMM_SCENARIO_DIR) + "/../robots";
 const std::string kPaperRobot = kRobots + "/paper.json";
 const std::string kInline = std::string(WMM_SIM_TEST_DATA) + "/paper-straight-pe-inline.json";
 
-std::array<std::uint8_t, wire::kConfigSize> words(const core::Config& c) {
-  std::array<std::uint8_t, wire::kConfigSize> out{};
+std::array<std::uint8_t, wire::kCoreConfigSize> words(const core::Config& c) {
+  std::array<std::uint8_t, wire::kCoreConfigSize> out{};
   wire::ByteWriter w(out.data(), out.size());
   wire::pack(w, c);
   return out;
@@ -43,26 +43,64 @@ TEST(Robot, PaperFileIsTheBoardsBuiltInConfig) {
   EXPECT_EQ(words(core_config(r)), words(core::paper_config(core::WheelLaw::pe)));
 }
 
-TEST(Robot, SupervisorDefaultsAreTheFirmwaresConstants) {
+TEST(Robot, SupervisorDefaultsAreTheBoardsLimits) {
   const SupervisorSettings s{};
-  const fw::SupervisorLimits lim{};
-  EXPECT_EQ(s.seam_ride_through_ticks, lim.seam_grace_ticks);
-  EXPECT_EQ(s.max_reach_ticks, lim.max_reach_ticks);
-  EXPECT_EQ(s.max_following_ticks, lim.max_following_ticks);
-  EXPECT_EQ(s.max_saturated_ticks, lim.max_saturated_ticks);
-  EXPECT_EQ(s.max_singular_ticks, lim.max_singular_ticks);
-  // firmware/board/main.cpp sets these two for the board (the struct's defaults are PIL's).
-  EXPECT_EQ(s.arm_ticks, 50);
+  Robot r;
+  r.supervisor = s;
+  // wire::BoardLimits{} is what the board boots with (firmware/board/main.cpp).
+  EXPECT_EQ(board_limits(r), wire::BoardLimits{});
+  // Written out independently of the struct: the values docs/robot.md gives.
   EXPECT_FALSE(s.auto_start);
-  EXPECT_EQ(to_fixed<core::Angle>(s.following_limit, "following"), fw::kFollowingLimit);
+  EXPECT_EQ(s.arm_ticks, 50);
+  EXPECT_EQ(s.seam_ride_through_ticks, 5);
+  EXPECT_EQ(s.max_reach_ticks, 2);
+  EXPECT_EQ(s.max_following_ticks, 10);
+  EXPECT_EQ(s.max_saturated_ticks, 100);
+  EXPECT_EQ(s.max_singular_ticks, 100);
   EXPECT_EQ(to_fixed<core::Angle>(s.reach_limit, "reach"), core::envelope::kJointOffset);
-  const fw::WheelPiConfig pi{};
-  EXPECT_EQ(s.encoder_glitch_counts, pi.max_step_counts);
-  EXPECT_EQ(s.encoder_glitch_periods, pi.glitch_fault_after);
-  EXPECT_EQ(s.encoder_stuck_periods, pi.stuck_periods);
-  EXPECT_FLOAT_EQ(static_cast<float>(s.encoder_stuck_min_speed), pi.stuck_min_speed);
+  // The board's limits become the firmware's: the supervisor's counts, the wheel loops' checks.
+  const wire::BoardLimits b = board_limits(r);
+  const fw::SupervisorLimits lim = fw::supervisor_limits(b);
+  EXPECT_EQ(lim.seam_grace_ticks, s.seam_ride_through_ticks);
+  EXPECT_EQ(lim.arm_ticks, s.arm_ticks);
+  EXPECT_EQ(lim.auto_start, s.auto_start);
+  const fw::EncoderChecks enc = fw::encoder_checks(b);
+  const fw::EncoderChecks pi{};  // the wheel loop's own defaults
+  EXPECT_EQ(enc.max_step_counts, pi.max_step_counts);
+  EXPECT_EQ(enc.glitch_fault_after, pi.glitch_fault_after);
+  EXPECT_EQ(enc.stuck_periods, pi.stuck_periods);
+  EXPECT_NEAR(enc.stuck_min_speed, pi.stuck_min_speed, 1e-6);
   // robots/paper.json writes every default out.
   EXPECT_EQ(load_robot(kPaperRobot).supervisor, s);
+}
+
+TEST(Robot, SupervisorBlockBecomesTheConfigFramesLimits) {
+  json j = json::parse(test::read_text(kPaperRobot));
+  j["supervisor"]["arm_ticks"] = 7;
+  j["supervisor"]["auto_start"] = true;
+  j["supervisor"]["following_limit_rad"] = 0.05;
+  j["supervisor"]["encoder_glitch_counts"] = 90;
+  const wire::BoardLimits b = board_limits(parse_robot(j.dump(), "lim.json"));
+  EXPECT_EQ(b.arm_ticks, 7);
+  EXPECT_TRUE(b.auto_start);
+  EXPECT_EQ(b.following_limit, core::Angle::from(0.05));
+  EXPECT_EQ(b.encoder_glitch_counts, 90);
+  EXPECT_EQ(b.max_reach_ticks, wire::BoardLimits{}.max_reach_ticks);
+}
+
+TEST(Robot, LimitsTheBoardWouldRefuseAreRefusedByTheLoader) {
+  // Positive for the key check, zero once quantized: the board's wire::validate refuses it.
+  json j = json::parse(test::read_text(kPaperRobot));
+  j["supervisor"]["reach_limit_rad"] = 1e-12;
+  try {
+    (void)parse_robot(j.dump(), "tiny.json");
+    FAIL() << "a reach limit of 0 words was accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("tiny.json: /supervisor/reach_limit_rad: the board refuses it"), std::string::npos)
+        << e.what();
+  }
+  // Without the board's checks the file loads (for testing the board's own refusal).
+  EXPECT_EQ(board_limits(parse_robot(j.dump(), "tiny.json", /*board_checks=*/false)).reach_limit, core::Angle{});
 }
 
 TEST(Robot, OptionalBlocksTakeTheirDefaults) {

@@ -8,6 +8,7 @@ set(_station ${WMM_HOST_BUILD_DIR}/host_sim/station/wmm-station)
 set(_replay ${WMM_HOST_BUILD_DIR}/host_sim/replay/wmm-replay)
 foreach(case "weld;weld: armed -> tracking -> safe_stop \\(stop_request\\), log replays bit for bit"
              "refused;refused: the loader's refusal never reached the board"
+             "limits;limits: the board stopped on the file's reach limit and refused a zero one by name"
              "stop;stop: [0-9]+ safe_stop records braked, holding, torch off"
              "segments;segments: two welds, two segments, both replay"
              "killed;killed: exit 1, the partial log is whole and replays"

@@ -6,6 +6,9 @@
 #   refused   a file the loader refuses never reaches the board; a config the board refuses
 #             (a period its scheduler cannot run, sent with --skip-board-checks) is named; a
 #             scenario's controller part is checked and sent the same way
+#   limits    a robot file's supervisor block reaches the board: a 1 mrad reach limit stops the
+#             weld (cause reach); a limit that is zero as a word is refused by the loader and,
+#             sent unchecked, by the board naming the field
 #   stop      Ctrl-C mid-weld: the station stops the board; the actuator state after the stop is
 #             wheels braked, servos holding, torch off (station output and the log's records)
 #   segments  weld, clear, a second weld appended to the same log: two segments, both replay
@@ -125,13 +128,31 @@ case "$CASE" in
     [ $rc -eq 0 ] || fail "upload of paper-straight.json exit $rc"
     grep -q "^upload: the board accepted" "$DIR/scen.out" || fail "paper-straight.json not accepted"
     station stop_scen --port "$PORT" stop
-    # Supervisor limits do not travel in the Config frame yet: the station says so.
-    python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); j["supervisor"]["arm_ticks"]=10; print(json.dumps(j))' "$ROBOT" > "$DIR/arm10.json"
-    station limits --port "$PORT" upload "$DIR/arm10.json"
-    [ $rc -eq 0 ] || fail "upload with other supervisor limits exit $rc"
-    grep -q "^note: the file's supervisor limits differ from the board's built-in ones" "$DIR/limits.out" ||
-      fail "no note that the supervisor limits were not sent"
     echo "refused: the loader's refusal never reached the board; the board's refusal names field period"
+    ;;
+  limits)
+    # The supervisor block travels in the Config frame and the board runs with it: a reach limit
+    # of 1 mrad is left within a few ticks of tracking (the stub servos follow the set-points).
+    python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); j["supervisor"]["reach_limit_rad"]=0.001; print(json.dumps(j))' "$ROBOT" > "$DIR/reach.json"
+    start_board
+    station reach --port "$PORT" weld "$DIR/reach.json" --log "$DIR/reach.wmmlog" --seconds 5
+    grep -q "final state safe_stop (cause reach)" "$DIR/reach.out" || fail "the board did not stop on the file's reach limit"
+    station clear --port "$PORT" clear
+    [ $rc -eq 0 ] || fail "clear exit $rc"
+    # Positive in the file, zero as the board's fixed-point word: the loader refuses it, and the
+    # board itself refuses it when it is sent unchecked, naming the field.
+    python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); j["supervisor"]["reach_limit_rad"]=1e-12; print(json.dumps(j))' "$ROBOT" > "$DIR/zero.json"
+    station zero_loader --port "$PORT" upload "$DIR/zero.json"
+    [ $rc -eq 1 ] || fail "loader refusal of a zero reach limit exit $rc"
+    grep -q "/supervisor/reach_limit_rad: the board refuses it" "$DIR/zero_loader.out" || fail "no loader message"
+    station zero_board --port "$PORT" upload --skip-board-checks "$DIR/zero.json"
+    [ $rc -eq 1 ] || fail "board refusal of a zero reach limit exit $rc"
+    grep -q "the board refused the config: field supervisor.reach_limit_rad" "$DIR/zero_board.out" ||
+      fail "the board's refusal does not name supervisor.reach_limit_rad"
+    # The board's own limits are back with the paper robot: a weld runs to its stop.
+    station again --port "$PORT" weld "$ROBOT" --log "$DIR/again.wmmlog" --seconds 2
+    grep -q "final state safe_stop (cause stop_request)" "$DIR/again.out" || fail "the paper robot did not weld after"
+    echo "limits: the board stopped on the file's reach limit and refused a zero one by name"
     ;;
   stop)
     start_board

@@ -85,6 +85,8 @@ const char* code_name(wire::ErrorCode c) {
     case wire::ErrorCode::unexpected_type: return "unexpected message type";
     case wire::ErrorCode::overrun: return "overrun";
     case wire::ErrorCode::fault: return "supervisor stop";
+    case wire::ErrorCode::wire_version: return "frame of another wire version refused";
+    case wire::ErrorCode::bad_limits: return "bad limits";
   }
   return "unknown error code";
 }
@@ -104,6 +106,10 @@ std::string describe(const wire::ErrorReport& e) {
     case C::unexpected_type: o << " (message type " << e.detail << ")"; break;
     case C::overrun: o << " (" << e.detail << " overruns so far)"; break;
     case C::fault: o << " (cause " << fw::to_string(static_cast<fw::Cause>(e.detail)) << ")"; break;
+    case C::wire_version:
+      o << " (the frame was version " << (e.detail & 0xFFu) << "; the firmware speaks version " << (e.detail >> 8u) << ")";
+      break;
+    case C::bad_limits: o << " (field " << wire::limits_field_name(static_cast<wire::LimitsError>(e.detail)) << ")"; break;
     case C::none: break;
   }
   return o.str();
@@ -156,7 +162,7 @@ Session::Session(const core::Config& config, const Options& options) : options_(
     build_id_.assign(hello.build_id.data(), strnlen(hello.build_id.data(), hello.build_id.size()));
     const std::uint8_t sync = 0;
     if (::write(out_fd_, &sync, 1) != 1) fail(errno_text("write"));  // resync delimiter
-    send(config);
+    send(wire::BoardConfig{config, wire::lockstep_limits()});  // a scenario starts at tick 0
     f = receive(options_.start_timeout, "the firmware's reply to the config");
     if (f.type == wire::MsgType::error) {
       wire::ErrorReport e;

@@ -95,7 +95,7 @@ SitlBackend::SitlBackend(const sim::Scenario& sc) : impl_(std::make_unique<Impl>
   impl_->node.hello();
   const std::vector<std::uint8_t> delimiter{0x00};
   (void)impl_->exchange(delimiter);
-  const auto [reports, frame] = impl_->exchange(impl_->frame(sim::core_config(sc)));
+  const auto [reports, frame] = impl_->exchange(impl_->frame(wire::BoardConfig{sim::core_config(sc), wire::lockstep_limits()}));
   if (!impl_->node.app().configured()) {
     throw std::runtime_error("sitl: the firmware refused the scenario's config" +
                              (reports.empty() ? std::string() : ": " + describe(reports.front())));

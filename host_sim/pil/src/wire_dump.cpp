@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  w::FrameDecoder dec;
+  w::FrameDecoder dec{w::kOldestLogVersion};  // captures and logs of older versions too
   w::SequenceCheck seq;
   std::map<std::string, unsigned> types;
   unsigned states[6] = {}, torch_on = 0, configured = 0;

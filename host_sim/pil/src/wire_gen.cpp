@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const core::Config cfg = wmm::sim::core_config(wmm::sim::load_scenario(argv[1]));
+    const w::BoardConfig cfg{wmm::sim::core_config(wmm::sim::load_scenario(argv[1])), w::lockstep_limits()};
     const long ticks = std::strtol(argv[2], nullptr, 10);
     std::vector<std::uint8_t> out{0};
     std::uint8_t buf[w::kMaxEncoded];

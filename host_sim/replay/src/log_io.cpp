@@ -96,9 +96,10 @@ class Parser {
       ++c_.crc_errors;
       return issue(K::crc, off, "CRC mismatch in the frame " + at(off));
     }
-    if (buf_[0] != wire::kWireVersion) {
+    if (buf_[0] < wire::kOldestLogVersion || buf_[0] > wire::kWireVersion) {
       return issue(K::wire_version, off, "frame " + at(off) + " is wire format version " + std::to_string(buf_[0]) +
-                                             "; this reader knows version " + std::to_string(wire::kWireVersion));
+                                             "; this reader knows versions " + std::to_string(wire::kOldestLogVersion) +
+                                             " to " + std::to_string(wire::kWireVersion));
     }
     const std::uint8_t type = buf_[1];
     const std::size_t size = m - wire::kHeaderSize - wire::kCrcSize;

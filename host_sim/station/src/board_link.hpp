@@ -67,6 +67,10 @@ class BoardLink {
   [[nodiscard]] std::uint32_t lost() const { return lost_done_ + seq_check_.lost() - lost_before_; }
   [[nodiscard]] std::uint32_t crc_errors() const { return decoder_.errors().crc - crc_before_; }
   [[nodiscard]] std::uint32_t frame_errors() const { return decoder_.errors().total() - errors_before_; }
+  // Frames refused for their wire version, and the version of the last one (a board image of
+  // another release).
+  [[nodiscard]] std::uint32_t version_errors() const { return decoder_.errors().version; }
+  [[nodiscard]] std::uint8_t last_version() const { return decoder_.errors().last_version; }
 
  private:
   void note(const Frame& f);

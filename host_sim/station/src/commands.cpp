@@ -44,8 +44,8 @@ std::string build_of(const std::array<char, 24>& id) {
   return s.substr(0, s.find('\0'));
 }
 
-std::array<std::uint8_t, wire::kConfigSize> words(const core::Config& c) {
-  std::array<std::uint8_t, wire::kConfigSize> out{};
+std::array<std::uint8_t, wire::kCoreConfigSize> words(const core::Config& c) {
+  std::array<std::uint8_t, wire::kCoreConfigSize> out{};
   wire::ByteWriter w(out.data(), out.size());
   wire::pack(w, c);
   return out;
@@ -90,7 +90,11 @@ struct Session {
         if (interrupted()) throw Failed{"interrupted"};
         std::ostringstream m;
         m << "no valid frame from " << opt.port << " within " << opt.timeout_s << " s";
-        if (link.frames > 0) {
+        if (link.version_errors() > 0 && link.frames == 0) {
+          m << ": the board speaks wire version " << int(link.last_version()) << " and this station version "
+            << int(wire::kWireVersion) << " (" << link.version_errors()
+            << " frames refused): flash the image built with this station, or use the station of the board's release";
+        } else if (link.frames > 0) {
           m << " that says the board's state (" << link.frames << " other frames)";
         } else if (link.frame_errors() > 0) {
           m << " (" << link.frame_errors() << " invalid frames: a wrong baud rate? the board talks at 921,600 8N1)";
@@ -170,10 +174,10 @@ class LiveLine {
   Clock::time_point last_{};
 };
 
-// The controller part of a robot or scenario file, checked as the board would.
+// The Config frame of a robot file (its supervisor block as the limits) or of a scenario file (the
+// board's own limits), checked as the board would.
 struct Upload {
-  core::Config config;
-  bool supervisor_differs = false;
+  wire::BoardConfig config;
 };
 
 Upload load_upload(const std::string& file, bool board_checks) {
@@ -188,11 +192,10 @@ Upload load_upload(const std::string& file, bool board_checks) {
   Upload u;
   if (schema == "wmm-robot/1") {
     const sim::Robot r = sim::load_robot(file, board_checks);
-    u.config = sim::core_config(r);
-    u.supervisor_differs = !(r.supervisor == sim::SupervisorSettings{});
+    u.config = {sim::core_config(r), sim::board_limits(r)};
   } else {
     const sim::Scenario sc = sim::load_scenario(file);
-    u.config = board_checks ? sim::core_config(sim::robot_of(sc)) : sim::core_config(sc);
+    u.config = {board_checks ? sim::core_config(sim::robot_of(sc)) : sim::core_config(sc), wire::BoardLimits{}};
   }
   return u;
 }
@@ -206,7 +209,7 @@ void upload(Session& s, const Upload& u, const std::string& log_path = "", bool 
   }
   s.link.send_resync();
   s.link.send(u.config);
-  const auto want = words(u.config);
+  const auto want = words(u.config.core);
   const auto deadline = after(s.opt.timeout_s);
   for (;;) {
     std::optional<Frame> f = s.next(deadline);
@@ -227,10 +230,20 @@ void upload(Session& s, const Upload& u, const std::string& log_path = "", bool 
       }
     }
     wire::ErrorReport e;
-    if (wire::decode_payload(f->view, e) && e.code == wire::ErrorCode::bad_config) {
+    if (!wire::decode_payload(f->view, e)) continue;
+    if (e.code == wire::ErrorCode::bad_config) {
       const auto field = static_cast<core::ConfigError>(e.detail);
       throw Failed{std::string("the board refused the config: field ") + core::config_field_name(field) +
                    " (core::ConfigError " + std::to_string(e.detail) + ")"};
+    }
+    if (e.code == wire::ErrorCode::bad_limits) {
+      const auto field = static_cast<wire::LimitsError>(e.detail);
+      throw Failed{std::string("the board refused the config: field ") + wire::limits_field_name(field) +
+                   " (wire::LimitsError " + std::to_string(e.detail) + ")"};
+    }
+    if (e.code == wire::ErrorCode::wire_version) {
+      throw Failed{"the board refused the config: it speaks wire version " + std::to_string(e.detail >> 8u) +
+                   ", the frame was version " + std::to_string(e.detail & 0xFFu)};
     }
   }
 }
@@ -294,12 +307,10 @@ int cmd_upload(const Options& o, const std::string& file) {
     s.await_board();
     upload(s, u);
     std::cout << "upload: the board accepted " << file << " (its log header echoes the config)\n";
-    if (u.supervisor_differs) {
-      std::cout << "note: the file's supervisor limits differ from the board's built-in ones; the Config frame does "
-                   "not carry them yet, so the board keeps its own\n";
+    if (!u.config.limits.auto_start) {
+      std::cout << "note: the board takes an accepted config as a start request: it tracks after "
+                << u.config.limits.arm_ticks << " ticks of valid sensors (supervisor.arm_ticks)\n";
     }
-    std::cout << "note: the board takes an accepted config as a start request: it tracks after arm_ticks of valid "
-                 "sensors\n";
     return 0;
   });
 }
@@ -423,7 +434,7 @@ int cmd_weld(const Options& o, const std::string& file, const std::string& log) 
     if (st0 == fw::State::fault) throw Failed{"the board is in fault: only a reset leaves it"};
     std::uint32_t tracked = 0;
     std::deque<std::pair<std::int32_t, std::int32_t>> last;  // e1, e2 of the last 10 s of tracking
-    const auto window = static_cast<std::size_t>(std::lround(10.0 / sim::to_double(u.config.period)));
+    const auto window = static_cast<std::size_t>(std::lround(10.0 / sim::to_double(u.config.core.period)));
     const auto is_tracking = [&] { return s.state() == static_cast<std::uint8_t>(fw::State::tracking); };
     std::optional<std::uint32_t> last_counted;
     const auto count = [&] {

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "wmm/core/controller.hpp"
+#include "wmm/fw/board_limits.hpp"
 #include "wmm/fw/input_checks.hpp"
 #include "wmm/fw/supervisor.hpp"
 #include "wmm/hal/roles.hpp"
@@ -26,6 +27,14 @@ class ControlApp {
   }
   [[nodiscard]] bool configured() const { return controller_.has_value(); }
 
+  // The Config frame's limits for the supervisor and the input checks (the wheel loops' encoder
+  // checks are the board's to apply); never while tracking.
+  void set_limits(const wire::BoardLimits& limits) {
+    supervisor_.set_limits(supervisor_limits(limits));
+    reach_limit_ = limits.reach_limit;
+    following_limit_ = limits.following_limit;
+  }
+
   // One control tick. status carries the requests and faults known outside (link, monitor,
   // operator); event_flags (wire::FirmwareFlag) go into this tick's frame.
   const wire::ActuatorFrame& tick(std::uint32_t tick_no, TickStatus status, std::uint32_t event_flags) {
@@ -37,8 +46,8 @@ class ControlApp {
                                                     (hal_.wheels.feedback_valid() ? wire::kValidEncoders : 0u));
     // An invalid reading counts as invalid, not as out of range.
     status.seam_in_range = !reading.valid || seam_in_envelope(reading);
-    status.arm_in_reach = !joints.valid || arm_in_envelope(joints.theta);
-    status.servos_following = !was_driving_ || !joints.valid || servos_following(theta_d_, joints.theta);
+    status.arm_in_reach = !joints.valid || arm_in_envelope(joints.theta, reach_limit_);
+    status.servos_following = !was_driving_ || !joints.valid || servos_following(theta_d_, joints.theta, following_limit_);
     if (reading.valid && status.seam_in_range) {
       good_seam_ = reading;
     }
@@ -120,6 +129,8 @@ class ControlApp {
   Supervisor supervisor_;
   std::optional<Ctrl> controller_;
   core::Period period_ = core::Period::from(0.01);
+  core::Angle reach_limit_ = wire::BoardLimits{}.reach_limit;
+  core::Angle following_limit_ = wire::BoardLimits{}.following_limit;
   std::array<core::Angle, 3> theta_d_{};
   hal::SeamSample good_seam_{};  // the last valid, in-range seam reading
   bool was_driving_ = false;

@@ -15,10 +15,6 @@ namespace wmm::fw {
 inline constexpr std::array<core::Angle, 3> kHome{core::Angle::from(2.356194490192345),
                                                   core::Angle::from(-1.5707963267948966),
                                                   core::Angle::from(0.7853981633974483)};
-// A servo further than this from its set-point is not following (stuck, or at its rate limit):
-// 0.02 rad moves the torch by about 4 mm at the paper arm's reach.
-inline constexpr core::Angle kFollowingLimit = core::Angle::from(0.02);
-
 namespace detail {
 constexpr bool within(std::int64_t v, std::int32_t bound) { return v <= bound && v >= -std::int64_t{bound}; }
 }  // namespace detail
@@ -31,10 +27,11 @@ constexpr bool seam_in_envelope(const hal::SeamSample& s) {
          s.v_R.raw() <= env::kReferenceSpeed.raw() && detail::within(s.omega_R.raw(), env::kReferenceTurnRate.raw());
 }
 
-// Every joint within envelope::kJointOffset of home (so |sin θ2| ≥ 0.95: far from singularity).
-constexpr bool arm_in_envelope(const std::array<core::Angle, 3>& theta) {
+// Every joint within reach of home; reach ≤ envelope::kJointOffset keeps |sin θ2| ≥ 0.95, far
+// from singularity (wire::validate(BoardLimits) refuses more).
+constexpr bool arm_in_envelope(const std::array<core::Angle, 3>& theta, core::Angle reach = core::envelope::kJointOffset) {
   for (std::size_t i = 0; i < 3; ++i) {
-    if (!detail::within(std::int64_t{theta[i].raw()} - kHome[i].raw(), core::envelope::kJointOffset.raw())) return false;
+    if (!detail::within(std::int64_t{theta[i].raw()} - kHome[i].raw(), reach.raw())) return false;
   }
   return true;
 }
@@ -49,9 +46,12 @@ constexpr bool estimates_in_envelope(const core::Estimates& e) {
   return e.a1 >= env::kA1Min && e.a1 <= env::kA1Max && e.a2 >= env::kA2Min && e.a2 <= env::kA2Max;
 }
 
-constexpr bool servos_following(const std::array<core::Angle, 3>& target, const std::array<core::Angle, 3>& theta) {
+// A servo further than limit from its set-point is not following (stuck, or at its rate limit);
+// the default 0.02 rad moves the torch by about 4 mm at the paper arm's reach.
+constexpr bool servos_following(const std::array<core::Angle, 3>& target, const std::array<core::Angle, 3>& theta,
+                                core::Angle limit) {
   for (std::size_t i = 0; i < 3; ++i) {
-    if (!detail::within(std::int64_t{target[i].raw()} - theta[i].raw(), kFollowingLimit.raw())) return false;
+    if (!detail::within(std::int64_t{target[i].raw()} - theta[i].raw(), limit.raw())) return false;
   }
   return true;
 }

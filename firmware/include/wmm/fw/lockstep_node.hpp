@@ -30,7 +30,7 @@ class LockstepNode {
  public:
   LockstepNode(Serial& serial, Cycles& cycles, StackUsed stack_used, const LockstepOptions& o = {})
       : serial_(serial), cycles_(cycles), stack_used_(stack_used), o_(o), link_(serial), hal_(link_.sensor()),
-        app_(hal_, limits()) {}
+        app_(hal_, supervisor_limits(wire::lockstep_limits())) {}
 
   // The receiver is on: the host may talk now.
   void hello() { link_.send(hello_); }
@@ -58,22 +58,19 @@ class LockstepNode {
   [[nodiscard]] const TickMonitor& monitor() const { return monitor_; }
 
  private:
-  static SupervisorLimits limits() {
-    SupervisorLimits l;
-    l.auto_start = true;  // the host's scenario starts at tick 0
-    return l;
-  }
-
+  // The host sends the limits too (wire::lockstep_limits() for a scenario run).
   void configure() {
-    const core::ConfigError err = core::validate(link_.config());
-    if (err != core::ConfigError::kOk) {
-      link_.send(wire::ErrorReport{wire::ErrorCode::bad_config, 0, 0, static_cast<std::uint32_t>(err)});
+    const wire::BoardConfig& c = link_.config();
+    const wire::ErrorReport refusal = config_refusal(c);
+    if (refusal.code != wire::ErrorCode::none) {
+      link_.send(refusal);
       return;
     }
-    app_.configure(link_.config());
-    const auto per = static_cast<std::uint32_t>(timeout_counts(link_.config().period, o_.counter_hz, 1));
+    app_.configure(c.core);
+    app_.set_limits(c.limits);
+    const auto per = static_cast<std::uint32_t>(timeout_counts(c.core.period, o_.counter_hz, 1));
     if (o_.budget_den != 0u) monitor_.set_timing(TickTiming{0, 0, per / o_.budget_den, 3});
-    watch_.set_limit(timeout_counts(link_.config().period, o_.counter_hz, kLinkTimeoutPeriods));
+    watch_.set_limit(timeout_counts(c.core.period, o_.counter_hz, kLinkTimeoutPeriods));
     hello_.configured = 1;
     hello_.state = static_cast<std::uint8_t>(app_.supervisor().state());
     link_.send(hello_);

@@ -45,6 +45,7 @@ struct SupervisorLimits {
   std::uint16_t seam_grace_ticks = 5;
   std::uint16_t max_reach_ticks = 2;       // ticks out of reach before safe_stop (feedback noise)
   std::uint16_t max_following_ticks = 10;  // ticks of servo following error before safe_stop
+  friend constexpr bool operator==(const SupervisorLimits&, const SupervisorLimits&) = default;
 };
 
 // What the tick knows before running the controller.
@@ -83,6 +84,9 @@ class Supervisor {
   // whether the estimates the tick used were inside their bounds (fw::estimates_in_envelope).
   void end_tick(std::uint32_t core_flags, bool estimates_in_bounds = true);
   void reset();
+  // New limits (a new config, never while tracking); the state and its runs stay.
+  void set_limits(const SupervisorLimits& limits) { limits_ = limits; }
+  [[nodiscard]] const SupervisorLimits& limits() const { return limits_; }
 
   [[nodiscard]] State state() const { return state_; }
   [[nodiscard]] Cause cause() const { return cause_; }

@@ -2,6 +2,7 @@
 // Board wheel drive: the control tick sets wheel-speed set-points, the inner loop (called at
 // the PI's rate) closes them on the encoders through the H-bridges.
 #include <array>
+#include <atomic>
 #include <cstdint>
 
 #include "wmm/core/types.hpp"
@@ -20,12 +21,25 @@ class ClosedLoopWheels {
     braked_ = false;
   }
   void brake() { braked_ = true; }
+  // From the main loop: the inner loop takes the new checks at its next step, whole (the
+  // interrupt never sees a half-written set).
+  void set_encoder_checks(const EncoderChecks& e) {
+    checks_ready_ = false;
+    std::atomic_signal_fence(std::memory_order_seq_cst);
+    checks_ = e;
+    std::atomic_signal_fence(std::memory_order_seq_cst);
+    checks_ready_ = true;
+  }
   [[nodiscard]] bool feedback_valid() const { return started_ && !pi_[0].encoder_fault() && !pi_[1].encoder_fault(); }
   // Encoder counts of the last inner step (the flight recorder's wheel_counts).
   [[nodiscard]] std::array<std::int32_t, 2> counts() const { return {last_counts_[0], last_counts_[1]}; }
 
   // Inner loop period: encoders → PI → duty, or brake.
   void inner_step() {
+    if (checks_ready_) {
+      for (WheelSpeedPi& pi : pi_) pi.set_encoder_checks(checks_);
+      checks_ready_ = false;
+    }
     const std::array<std::int32_t, 2> now = enc_.read();
     last_counts_[0] = now[0];
     last_counts_[1] = now[1];
@@ -49,6 +63,8 @@ class ClosedLoopWheels {
   std::array<WheelSpeedPi, 2> pi_;
   std::array<float, 2> setpoint_{};
   volatile bool braked_ = true;
+  EncoderChecks checks_{};
+  volatile bool checks_ready_ = false;
   bool started_ = false;
   std::array<volatile std::int32_t, 2> last_counts_{0, 0};
 };

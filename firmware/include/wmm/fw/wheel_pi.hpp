@@ -9,14 +9,10 @@
 
 namespace wmm::fw {
 
-struct WheelPiConfig {
-  float kp = 40.0f;                // duty (1/10000) per rad/s of speed error
-  float ki = 400.0f;               // duty per rad of integrated error
-  float dt = 0.001f;               // loop period, s
-  float counts_per_rad = 318.31f;  // encoder counts per wheel radian (2000 counts/rev)
-  hal::Duty duty_max = 9500;       // |duty| limit (leaves the bridge's bootstrap time)
-  // Encoder plausibility: a step of more counts than this in one period is a glitch (the
-  // sample is ignored); 64 counts/ms is 200 rad/s at 2000 counts/rev, above any wheel speed.
+// Encoder plausibility (a robot file's supervisor.encoder_* keys, wire::BoardLimits).
+struct EncoderChecks {
+  // A step of more counts than this in one period is a glitch (the sample is ignored); 64
+  // counts/ms is 200 rad/s at 2000 counts/rev, above any wheel speed.
   std::int32_t max_step_counts = 64;
   std::uint16_t glitch_fault_after = 3;  // glitches in a row that make an encoder fault
   // No count for this many periods while |set-point| >= stuck_min_speed: a dead encoder (or a
@@ -24,6 +20,15 @@ struct WheelPiConfig {
   // is silent for tens of ms around zero speed.
   std::uint16_t stuck_periods = 500;
   float stuck_min_speed = 0.05f;  // rad/s
+};
+
+struct WheelPiConfig {
+  float kp = 40.0f;                // duty (1/10000) per rad/s of speed error
+  float ki = 400.0f;               // duty per rad of integrated error
+  float dt = 0.001f;               // loop period, s
+  float counts_per_rad = 318.31f;  // encoder counts per wheel radian (2000 counts/rev)
+  hal::Duty duty_max = 9500;       // |duty| limit (leaves the bridge's bootstrap time)
+  EncoderChecks encoder;
 };
 
 class WheelSpeedPi {
@@ -40,18 +45,19 @@ class WheelSpeedPi {
     const auto delta = static_cast<std::int32_t>(static_cast<std::uint32_t>(counts) -
                                                  static_cast<std::uint32_t>(last_counts_));
     last_counts_ = counts;
-    if (delta > c_.max_step_counts || delta < -c_.max_step_counts) {
+    const EncoderChecks& enc = c_.encoder;
+    if (delta > enc.max_step_counts || delta < -enc.max_step_counts) {
       ++glitches_;  // keep the last speed: one impossible sample must not kick the wheel
-      if (++glitch_run_ >= c_.glitch_fault_after) fault_ = true;
+      if (++glitch_run_ >= enc.glitch_fault_after) fault_ = true;
     } else {
       glitch_run_ = 0;
       speed_ = static_cast<float>(delta) / (c_.counts_per_rad * c_.dt);
     }
     // Left alone on a dead encoder the PI would wind up to full duty on a speed it cannot see.
     const float demand = setpoint < 0.0f ? -setpoint : setpoint;
-    if (delta != 0 || demand < c_.stuck_min_speed) {
+    if (delta != 0 || demand < enc.stuck_min_speed) {
       silent_ = 0;
-    } else if (++silent_ > c_.stuck_periods) {
+    } else if (++silent_ > enc.stuck_periods) {
       fault_ = true;
     }
     const float e = setpoint - speed_;
@@ -68,6 +74,9 @@ class WheelSpeedPi {
     if (out < -lim) out = -lim;
     return static_cast<hal::Duty>(out);
   }
+
+  // New plausibility limits (a new config); the runs so far count against them.
+  void set_encoder_checks(const EncoderChecks& e) { c_.encoder = e; }
 
   // Brake or coast: forget the integral so that restarting does not kick.
   void reset() {

@@ -46,6 +46,7 @@ struct DecodeErrors {
   std::uint32_t version = 0;       // unknown format version
   std::uint32_t unknown_type = 0;  // unknown message type
   std::uint32_t length = 0;        // payload size wrong for its type
+  std::uint8_t last_version = 0;   // the version byte of the last frame refused for it
   [[nodiscard]] constexpr std::uint32_t total() const {
     return overflow + cobs + truncated + crc + version + unknown_type + length;
   }
@@ -58,9 +59,12 @@ struct FrameView {
   std::size_t size = 0;
 };
 
-// Byte-at-a-time decoder; resynchronises at every 0x00.
+// Byte-at-a-time decoder; resynchronises at every 0x00. Accepts frames of versions
+// oldest..kWireVersion (a link: today's only; a log reader: kOldestLogVersion on).
 class FrameDecoder {
  public:
+  constexpr explicit FrameDecoder(std::uint8_t oldest = kWireVersion) : oldest_(oldest) {}
+
   // Feeds one received byte; true when it completed a valid frame, then frame() describes it
   // (valid until the next push).
   constexpr bool push(std::uint8_t b) {
@@ -100,8 +104,9 @@ class FrameDecoder {
       ++errors_.crc;
       return false;
     }
-    if (buf_[0] != kWireVersion) {
+    if (buf_[0] < oldest_ || buf_[0] > kWireVersion) {
       ++errors_.version;
+      errors_.last_version = buf_[0];
       return false;
     }
     const std::size_t expected = payload_size(buf_[1]);
@@ -121,6 +126,7 @@ class FrameDecoder {
     return true;
   }
 
+  std::uint8_t oldest_;
   std::array<std::uint8_t, cobs_max_encoded(kMaxFrame)> buf_{};
   std::size_t len_ = 0;
   bool overflowed_ = false;

@@ -6,16 +6,21 @@
 #include <cstdint>
 
 #include "wmm/core/interface.hpp"
+#include "wmm/wire/board_limits.hpp"
 #include "wmm/wire/bytes.hpp"
 
 namespace wmm::wire {
 
+// 3: Config carries the board's limits (BoardConfig); ErrorCode wire_version and bad_limits.
 // 2: Command message, Status with seam_errors and uart_overruns (32 bytes). 1: first release.
-constexpr std::uint8_t kWireVersion = 2;
+constexpr std::uint8_t kWireVersion = 3;
+// The oldest version whose log messages (LogHeader, LogRecord, Error, Status) read as today's:
+// a log reader accepts frames of versions kOldestLogVersion..kWireVersion.
+constexpr std::uint8_t kOldestLogVersion = 2;
 
 enum class MsgType : std::uint8_t {
   hello = 1,     // firmware → host: build id, "ready" (configured = 0) or "configured" (= 1)
-  config = 2,    // host → firmware: core::Config raw words
+  config = 2,    // host → firmware: BoardConfig (core::Config raw words, BoardLimits)
   sensor = 3,    // host → firmware (PIL) or sensor log: one tick's inputs
   actuator = 4,  // firmware → host (PIL) or actuator log: one tick's outputs
   error = 5,     // either way: a detected fault of the link or the firmware
@@ -92,6 +97,8 @@ enum class ErrorCode : std::uint8_t {
   unexpected_type = 5,     // detail: the message type
   overrun = 6,             // sent once, when the tick monitor declares its overrun fault; detail: overruns so far
   fault = 7,               // supervisor entered fault; detail: its cause
+  wire_version = 8,        // a frame of another wire version was refused; detail: (own version << 8) | its version
+  bad_limits = 9,          // detail: the offending BoardLimits field, as its LimitsError index
 };
 
 // Operator commands (MsgType::command). The supervisor acts on them at the next control tick:
@@ -126,15 +133,18 @@ struct ErrorReport {
 
 // Payload sizes; the decoder rejects a frame whose payload does not match its type.
 constexpr std::size_t kHelloSize = 26;
-constexpr std::size_t kConfigSize = 27 * 4 + 2;
+constexpr std::size_t kCoreConfigSize = 27 * 4 + 2;  // core::Config, also inside LogHeader
+constexpr std::size_t kLimitsSize = 1 + 8 * 2 + 4 * 4;  // BoardLimits
+constexpr std::size_t kConfigSize = kCoreConfigSize + kLimitsSize;
 constexpr std::size_t kSensorSize = 45;
 constexpr std::size_t kActuatorSize = 77;
 constexpr std::size_t kErrorSize = 9;
 constexpr std::size_t kStatusSize = 32;
 constexpr std::size_t kCommandSize = 1;
-constexpr std::size_t kLogHeaderSize = 1 + 24 + 1 + kConfigSize;  // 136
+constexpr std::size_t kLogHeaderSize = 1 + 24 + 1 + kCoreConfigSize;  // 136
 constexpr std::size_t kLogRecordSize = 4 + 41 + 40 + 8 + 20 + 5 + 1;  // 119
-constexpr std::size_t kMaxPayload = kLogHeaderSize;
+constexpr std::size_t kMaxPayload = kConfigSize;
+static_assert(kConfigSize >= kLogHeaderSize && kConfigSize >= kLogRecordSize && kConfigSize >= kActuatorSize);
 
 // Payload size of a known type, 0 for an unknown one.
 constexpr std::size_t payload_size(std::uint8_t type) {
@@ -340,22 +350,77 @@ constexpr bool unpack_fields(ByteReader& r, core::Config& c) {
   b.limit_wheel_rates = (sw & 8u) != 0u;
   return true;
 }
-// False on a wrong size, an unknown wheel law or unknown switch bits.
-constexpr bool unpack(ByteReader& r, core::Config& c) { return unpack_fields(r, c) && r.exact(); }
+// The Config frame: the core's configuration and the board's limits.
+struct BoardConfig {
+  core::Config core{};
+  BoardLimits limits{};
+};
 
-// Which field made unpack(Config) fail, as the core::ConfigError index that bad_config reports
-// (kOk if the payload decodes).
-constexpr core::ConfigError config_payload_error(const std::uint8_t* p, std::size_t n) {
-  if (n != kConfigSize) return core::ConfigError::kOk;  // the frame decoder rejects this first
-  if (p[kConfigSize - 2] > static_cast<std::uint8_t>(core::WheelLaw::frozen)) return core::ConfigError::kWheelLaw;
-  if ((p[kConfigSize - 1] & ~0x0Fu) != 0u) return core::ConfigError::kSwitches;
-  return core::ConfigError::kOk;
+constexpr void pack(ByteWriter& w, const BoardLimits& l) {
+  w.u8(l.auto_start ? 1u : 0u);
+  w.u16(l.arm_ticks);
+  w.u16(l.seam_ride_through_ticks);
+  w.i32(l.reach_limit.raw());
+  w.u16(l.max_reach_ticks);
+  w.i32(l.following_limit.raw());
+  w.u16(l.max_following_ticks);
+  w.u16(l.max_saturated_ticks);
+  w.u16(l.max_singular_ticks);
+  w.i32(l.encoder_glitch_counts);
+  w.u16(l.encoder_glitch_periods);
+  w.u16(l.encoder_stuck_periods);
+  w.i32(l.encoder_stuck_min_speed.raw());
+}
+// False on a flag byte other than 0 or 1.
+constexpr bool unpack_fields(ByteReader& r, BoardLimits& l) {
+  const std::uint8_t start = r.u8();
+  l.auto_start = start == 1u;
+  l.arm_ticks = r.u16();
+  l.seam_ride_through_ticks = r.u16();
+  detail::word(r, l.reach_limit);
+  l.max_reach_ticks = r.u16();
+  detail::word(r, l.following_limit);
+  l.max_following_ticks = r.u16();
+  l.max_saturated_ticks = r.u16();
+  l.max_singular_ticks = r.u16();
+  l.encoder_glitch_counts = r.i32();
+  l.encoder_glitch_periods = r.u16();
+  l.encoder_stuck_periods = r.u16();
+  detail::word(r, l.encoder_stuck_min_speed);
+  return start <= 1u;
+}
+
+constexpr void pack(ByteWriter& w, const BoardConfig& c) {
+  pack(w, c.core);
+  pack(w, c.limits);
+}
+// False on a wrong size, an unknown wheel law, unknown switch bits or a bad flag byte.
+constexpr bool unpack(ByteReader& r, BoardConfig& c) {
+  const bool core_ok = unpack_fields(r, c.core);
+  const bool limits_ok = unpack_fields(r, c.limits);
+  return core_ok && limits_ok && r.exact();
+}
+
+// Why unpack(BoardConfig) failed, as the report the board sends: bad_config with the
+// core::ConfigError index, or bad_limits with the LimitsError index (none if the payload decodes).
+struct ConfigPayloadError {
+  ErrorCode code = ErrorCode::none;
+  std::uint32_t detail = 0;
+};
+constexpr ConfigPayloadError config_payload_error(const std::uint8_t* p, std::size_t n) {
+  if (n != kConfigSize) return {};  // the frame decoder rejects this first
+  if (p[kCoreConfigSize - 2] > static_cast<std::uint8_t>(core::WheelLaw::frozen)) {
+    return {ErrorCode::bad_config, static_cast<std::uint32_t>(core::ConfigError::kWheelLaw)};
+  }
+  if ((p[kCoreConfigSize - 1] & ~0x0Fu) != 0u) return {ErrorCode::bad_config, static_cast<std::uint32_t>(core::ConfigError::kSwitches)};
+  if (p[kCoreConfigSize] > 1u) return {ErrorCode::bad_limits, static_cast<std::uint32_t>(LimitsError::kSwitches)};
+  return {};
 }
 
 template <class M>
 constexpr MsgType type_of();
 template <> constexpr MsgType type_of<Hello>() { return MsgType::hello; }
-template <> constexpr MsgType type_of<core::Config>() { return MsgType::config; }
+template <> constexpr MsgType type_of<BoardConfig>() { return MsgType::config; }
 template <> constexpr MsgType type_of<SensorFrame>() { return MsgType::sensor; }
 template <> constexpr MsgType type_of<ActuatorFrame>() { return MsgType::actuator; }
 template <> constexpr MsgType type_of<ErrorReport>() { return MsgType::error; }

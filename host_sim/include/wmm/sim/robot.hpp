@@ -10,12 +10,12 @@
 
 #include "wmm/core/interface.hpp"
 #include "wmm/sim/scenario.hpp"
+#include "wmm/wire/board_limits.hpp"
 
 namespace wmm::sim {
 
-// The supervisor's limits and the wheel loop's encoder checks (fw::SupervisorLimits,
-// fw::WheelPiConfig, fw::kFollowingLimit, core::envelope::kJointOffset); the defaults are the
-// values the board image runs with. Ticks are control ticks unless named periods (1 ms, the
+// The supervisor's limits and the wheel loop's encoder checks, in the file's units; the board
+// receives them as wire::BoardLimits (board_limits()), and the defaults are that struct's. Ticks are control ticks unless named periods (1 ms, the
 // inner wheel loop).
 struct SupervisorSettings {
   bool auto_start = false;              // track without an operator start
@@ -60,5 +60,7 @@ struct Robot {
 
 // The core Config of a robot (the words the board receives).
 [[nodiscard]] core::Config core_config(const Robot& robot);
+// The limits of a robot's Config frame (its supervisor block as fixed-point words).
+[[nodiscard]] wire::BoardLimits board_limits(const Robot& robot);
 
 }  // namespace wmm::sim

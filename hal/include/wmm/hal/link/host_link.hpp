@@ -22,7 +22,14 @@ class HostLink {
     std::uint8_t b = 0;
     while (serial_.read(b)) {
       const bool done = decoder_.push(b);
-      const std::uint32_t total = decoder_.errors().total();
+      const wire::DecodeErrors& errs = decoder_.errors();
+      if (errs.version != reported_version_) {  // a host of another version: say which, not "corrupted"
+        reported_version_ = errs.version;
+        ++reported_errors_;
+        report(wire::ErrorCode::wire_version, rx_seq_.expected(), rx_seq_.expected(),
+               (std::uint32_t{wire::kWireVersion} << 8u) | errs.last_version);
+      }
+      const std::uint32_t total = errs.total();
       if (total != reported_errors_) {  // detail: errors since the last corrupted report
         const std::uint32_t since = total - reported_errors_;
         reported_errors_ = total;
@@ -48,7 +55,7 @@ class HostLink {
     send(wire::ErrorReport{code, expected, got, detail});
   }
 
-  [[nodiscard]] const core::Config& config() const { return config_; }
+  [[nodiscard]] const wire::BoardConfig& config() const { return config_; }
   [[nodiscard]] const wire::SensorFrame& sensor() const { return sensor_; }
   [[nodiscard]] const wire::OperatorCommand& command() const { return command_; }
   [[nodiscard]] bool fault() const { return fault_; }
@@ -69,8 +76,8 @@ class HostLink {
     }
     if (f.type == wire::MsgType::config) {
       if (!wire::decode_payload(f, config_)) {
-        report(wire::ErrorCode::bad_config, expected, f.seq,
-               static_cast<std::uint32_t>(wire::config_payload_error(f.payload, f.size)));
+        const wire::ConfigPayloadError why = wire::config_payload_error(f.payload, f.size);
+        report(why.code, expected, f.seq, why.detail);
         return LinkEvent::none;
       }
       return LinkEvent::config;
@@ -85,9 +92,10 @@ class HostLink {
   wire::FrameDecoder decoder_;
   wire::SequenceCheck rx_seq_;
   std::uint32_t reported_errors_ = 0;
+  std::uint32_t reported_version_ = 0;
   std::uint16_t tx_seq_ = 0;
   bool fault_ = false;
-  core::Config config_{};
+  wire::BoardConfig config_{};
   wire::SensorFrame sensor_{};
   wire::OperatorCommand command_{};
   std::array<std::uint8_t, wire::kMaxEncoded> buf_{};
