@@ -46,13 +46,21 @@ std::string flag_name(unsigned bit) {
   }
 }
 
-namespace {
-
-// k·T as a reader writes it: k/(1/T) when 1/T is a whole number (3.82 s, not 3.8200000000000003).
 double report_time(std::uint32_t k, double period) {
   const double rate = std::round(1.0 / period);
   return std::fabs(rate * period - 1.0) < 1e-12 ? k / rate : k * period;
 }
+
+void SettlingClock::add(std::uint32_t k, double period, double e1, double e2, double e3) {
+  const bool settled = std::abs(e1) < kSettleSeam && std::abs(e2) < kSettleSeam && std::abs(e3) < kSettleHeading;
+  if (!settled) {
+    since_.reset();
+  } else if (!since_) {
+    since_ = report_time(k, period);
+  }
+}
+
+namespace {
 
 // The faults the controller's inputs carry: seam validity, reference, tick cost, the frame.
 void apply_tick_faults(const Scenario& sc, double t, TickInput& in) {
@@ -102,7 +110,7 @@ Summary run(const Scenario& sc, ControllerBackend& backend, const RunOptions& op
   sum.b_true = sc.plant.half_wheelbase;
   sum.supervised = backend.has_supervisor();
   sum.faults = sc.faults;
-  std::optional<double> settled_since;
+  SettlingClock settling;
   const std::uint32_t progress_every = std::max<std::uint32_t>(1, N / 100);
 
   for (std::uint32_t k = 0; k <= N; ++k) {
@@ -164,13 +172,7 @@ Summary run(const Scenario& sc, ControllerBackend& backend, const RunOptions& op
       es.max_abs = std::max(es.max_abs, std::abs(row.e[i]));
       es.final = row.e[i];
     }
-    const bool settled = std::abs(err.e1) < kSettleSeam && std::abs(err.e2) < kSettleSeam &&
-                         std::abs(err.e3) < kSettleHeading;
-    if (!settled) {
-      settled_since.reset();
-    } else if (!settled_since) {
-      settled_since = report_time(k, sc.period);
-    }
+    settling.add(k, sc.period, err.e1, err.e2, err.e3);
     if (out.flags != 0) ++sum.flagged_ticks;
     for (unsigned b = 0; b < 32; ++b) sum.flag_ticks[b] += (out.flags >> b) & 1u;
     sum.L_hat = out.L_hat;
@@ -187,7 +189,7 @@ Summary run(const Scenario& sc, ControllerBackend& backend, const RunOptions& op
     }
     if (options.on_progress && (k % progress_every == 0 || k == N)) options.on_progress(k, N);
   }
-  sum.settling_time = settled_since;
+  sum.settling_time = settling.time();
   return sum;
 }
 

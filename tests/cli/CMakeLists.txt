@@ -99,3 +99,17 @@ set_tests_properties(cli.sweep_plot_kinds_from_sweep_file PROPERTIES FIXTURES_RE
 wmm_expect(sweep_relative_grid_values_are_decimal --rc 0
   --file-has ${_out}/relative/runs.csv "^0,0\\.0175," --file-has ${_out}/relative/runs.csv "^1,0\\.045,"
   -- ${_sim} sweep ${CMAKE_CURRENT_SOURCE_DIR}/relative-grid.sweep.json --out ${_out}/relative -q)
+
+# wmm-replay diff: two logs or a usage error; a missing or unreadable log is named, exit 1.
+wmm_expect(replay_diff_one_file_is_usage_error --rc ${_usage} --has "log_b is required" --lacks "configuration"
+  -- ${_replay} diff ${_out}/sitl.wmmlog)
+wmm_expect(replay_diff_missing_file --rc 1 --has "error: ${_out}/none.wmmlog: no such file" --lacks "configuration"
+  -- ${_replay} diff ${_out}/sitl.wmmlog ${_out}/none.wmmlog)
+wmm_expect(replay_diff_not_a_log --rc 1 --has "error: ${CMAKE_SOURCE_DIR}/README.md: no log header" --lacks "configuration"
+  -- ${_replay} diff ${CMAKE_SOURCE_DIR}/README.md ${_out}/sitl.wmmlog)
+wmm_expect(replay_diff_plot_needs_png_or_svg --rc ${_usage} --has "usage error: --plot .*must end in .png or .svg"
+  --lacks "configuration" --no-path ${_out}/d.pdf
+  -- ${_replay} diff ${_out}/sitl.wmmlog ${_out}/sitl.wmmlog --plot ${_out}/d.pdf)
+wmm_expect(replay_diff_help --rc 0 --has "log_a" --has "--plot" --has "--json" -- ${_replay} diff --help)
+set_tests_properties(cli.replay_diff_one_file_is_usage_error cli.replay_diff_missing_file cli.replay_diff_not_a_log
+  cli.replay_diff_plot_needs_png_or_svg PROPERTIES FIXTURES_REQUIRED cli_log)

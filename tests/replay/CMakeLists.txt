@@ -39,3 +39,37 @@ add_test(NAME replay.mismatch_names_tick_and_field
   COMMAND /bin/sh -c "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tamper.py ${_out}/hs.wmmlog ${_out}/tampered.wmmlog 1234 49 && $<TARGET_FILE:wmm-replay> ${_out}/tampered.wmmlog; echo rc=$?")
 set_tests_properties(replay.mismatch_names_tick_and_field PROPERTIES TIMEOUT 60 FIXTURES_REQUIRED host_sim_log
   PASS_REGULAR_EXPRESSION "MISMATCH: first diverging tick 1234 \\(record at byte offset [0-9]+\\), fields: theta2_dot.*1 of 6001 ticks differ.*rc=1")
+
+# wmm-replay diff (docs/telemetry.md): two simulator runs of paper-straight-pe, the second from a
+# copy of the scenario with k1 = 2.0 instead of the robot file's 1.4; and a sitl run of the first.
+set(_py /usr/bin/python3)
+add_test(NAME replay.diff_logs_written
+  COMMAND /bin/sh -c "${_py} ${CMAKE_CURRENT_SOURCE_DIR}/with_gain.py ${_scen}/paper-straight-pe.json ${_out}/pe-k1.json 0 2.0 && $<TARGET_FILE:wmm-sim> run ${_scen}/paper-straight-pe.json --out ${_out}/diff-a --quiet --log ${_out}/diff-a.wmmlog >/dev/null && $<TARGET_FILE:wmm-sim> run ${_out}/pe-k1.json --out ${_out}/diff-b --quiet --log ${_out}/diff-b.wmmlog >/dev/null && $<TARGET_FILE:wmm-sim> run ${_scen}/paper-straight-pe.json --out ${_out}/diff-s -c sitl --quiet --log ${_out}/diff-s.wmmlog >/dev/null && echo logs-written")
+set_tests_properties(replay.diff_logs_written PROPERTIES TIMEOUT 180 FIXTURES_SETUP diff_logs PASS_REGULAR_EXPRESSION logs-written)
+# Exactly k1 differs, with both values; settling, max/final |e|, estimates, duration agree with
+# each run's summary.json (the runner's figures); ticks per state sum to the tick count.
+add_test(NAME replay.diff_one_gain_matches_the_summaries
+  COMMAND ${_py} ${CMAKE_CURRENT_SOURCE_DIR}/diff_check.py $<TARGET_FILE:wmm-replay> ${_out}/diff-a.wmmlog
+          ${_out}/diff-a/summary.json ${_out}/diff-b.wmmlog ${_out}/diff-b/summary.json ${_out} gains.k[0] k1 1.4 2.0)
+set_tests_properties(replay.diff_one_gain_matches_the_summaries PROPERTIES TIMEOUT 60 FIXTURES_REQUIRED diff_logs
+  PASS_REGULAR_EXPRESSION "diff-check: ok")
+# The same configuration through the firmware's supervisor (sitl): identical keys, other states.
+add_test(NAME replay.diff_same_config_says_identical
+  COMMAND /bin/sh -c "$<TARGET_FILE:wmm-replay> diff ${_out}/diff-a.wmmlog ${_out}/diff-s.wmmlog; echo rc=$?")
+set_tests_properties(replay.diff_same_config_says_identical PROPERTIES TIMEOUT 60 FIXTURES_REQUIRED diff_logs
+  PASS_REGULAR_EXPRESSION "configurations identical \\(all [0-9]+ keys.*ticks \\(records\\) +6001 +6001 +0.*rc=0"
+  FAIL_REGULAR_EXPRESSION "keys differ")
+# A log against itself: identical, every B-A zero.
+add_test(NAME replay.diff_log_with_itself
+  COMMAND /bin/sh -c "echo \"B-A: $($<TARGET_FILE:wmm-replay> diff ${_out}/diff-b.wmmlog ${_out}/diff-b.wmmlog | grep -E '^  (ticks|duration|settling|max|steady|final)' | awk '{print $NF}' | sort -u | tr '\\n' ' ')end\"; $<TARGET_FILE:wmm-replay> diff ${_out}/diff-b.wmmlog ${_out}/diff-b.wmmlog")
+set_tests_properties(replay.diff_log_with_itself PROPERTIES TIMEOUT 60 FIXTURES_REQUIRED diff_logs
+  PASS_REGULAR_EXPRESSION "B-A: 0 end.*configurations identical")
+# --plot: PNG and SVG overlays written, SVG byte-stable across two runs.
+add_test(NAME replay.diff_plot_written
+  COMMAND /bin/sh -c "rm -f ${_out}/diff.png ${_out}/diff.svg ${_out}/diff2.svg && $<TARGET_FILE:wmm-replay> diff ${_out}/diff-a.wmmlog ${_out}/diff-b.wmmlog --plot ${_out}/diff.png >/dev/null && test -s ${_out}/diff.png && $<TARGET_FILE:wmm-replay> diff ${_out}/diff-a.wmmlog ${_out}/diff-b.wmmlog --plot ${_out}/diff.svg >/dev/null && $<TARGET_FILE:wmm-replay> diff ${_out}/diff-a.wmmlog ${_out}/diff-b.wmmlog --plot ${_out}/diff2.svg >/dev/null && grep -q 'diff-b.wmmlog' ${_out}/diff.svg && cmp ${_out}/diff.svg ${_out}/diff2.svg && echo plots-written")
+set_tests_properties(replay.diff_plot_written PROPERTIES TIMEOUT 180 FIXTURES_REQUIRED diff_logs PASS_REGULAR_EXPRESSION plots-written)
+# A truncated log: the reader's own message on stderr, then the comparison.
+add_test(NAME replay.diff_truncated_log_warns
+  COMMAND /bin/sh -c "head -c 5000 ${_out}/diff-a.wmmlog > ${_out}/diff-cut.wmmlog; $<TARGET_FILE:wmm-replay> diff ${_out}/diff-cut.wmmlog ${_out}/diff-a.wmmlog 2>&1; echo rc=$?")
+set_tests_properties(replay.diff_truncated_log_warns PROPERTIES TIMEOUT 60 FIXTURES_REQUIRED diff_logs
+  PASS_REGULAR_EXPRESSION "diff-cut.wmmlog: log truncated: [0-9]+ bytes at byte offset [0-9]+.*configurations identical.*rc=0")

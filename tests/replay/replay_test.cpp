@@ -8,9 +8,11 @@
 
 #include "wmm/core/controller.hpp"
 #include "wmm/core/paper_config.hpp"
+#include "wmm/replay/diff.hpp"
 #include "wmm/replay/log_io.hpp"
 #include "wmm/replay/replay.hpp"
 #include "wmm/sim/quantize.hpp"
+#include "wmm/sim/runner.hpp"
 
 namespace w = wmm::wire;
 namespace core = wmm::core;
@@ -199,4 +201,101 @@ TEST(Replay, HeaderOfAnotherFormatVersionIsRefused) {
   EXPECT_NE(c.refusal.find("log format version 2"), std::string::npos) << c.refusal;
   EXPECT_NE(c.refusal.find("reads log format version 1"), std::string::npos) << c.refusal;
   EXPECT_TRUE(c.records.empty());
+}
+
+// wmm-replay diff: the Config keys that differ, under their robot-file names.
+TEST(ReplayDiff, OneChangedGainIsTheOnlyDifferingKey) {
+  core::Config a = core::paper_config(), b = a;
+  b.k14[0] = core::Gain::from(2.0);
+  std::vector<std::string> differing;
+  for (const auto& k : rp::config_keys(a, b)) {
+    if (k.differs) differing.push_back(k.key + " " + k.name + " " + k.text_a + " " + k.text_b + " " + k.unit);
+  }
+  ASSERT_EQ(differing.size(), 1u);
+  EXPECT_EQ(differing[0], "gains.k[0] k1 " + rp::config_keys(a, a)[1].text_a + " 2 1/s");
+  for (const auto& k : rp::config_keys(a, a)) EXPECT_FALSE(k.differs) << k.key;
+}
+
+TEST(ReplayDiff, WheelLawAndInitialRadiusAreNamedAsTheRobotFileDoes) {
+  core::Config a = core::paper_config(), b = a;
+  b.wheel_law = core::WheelLaw::frozen;
+  b.initial.a1 = core::InvLength::from(1.0 / 0.03);  // r̂(0) 30 mm with b̂(0) kept, as a robot file says it
+  b.initial.a2 = core::Ratio::from(0.11 / 0.03);
+  b.gamma_p[1] = core::GammaP::from(20.0);
+  std::vector<std::string> names;
+  for (const auto& k : rp::config_keys(a, b)) {
+    if (!k.differs) continue;
+    names.push_back(k.name);
+    if (k.name == "wheel_law") {
+      EXPECT_EQ(k.text_b, "frozen");
+    }
+    if (k.name == "r_hat0") {
+      EXPECT_EQ(k.key, "estimates.wheel_radius_m");
+      EXPECT_NEAR(k.b, 0.03, 1e-6);
+      EXPECT_EQ(k.unit, "m");
+    }
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"gamma_p2", "wheel_law", "r_hat0"}));
+  b.initial.a2 = core::Ratio::from(0.12 / 0.03);  // b̂(0) 120 mm too
+  std::size_t b_differs = 0;
+  for (const auto& k : rp::config_keys(a, b)) b_differs += k.differs && k.name == "b_hat0" ? 1u : 0u;
+  EXPECT_EQ(b_differs, 1u);
+}
+
+TEST(ReplayDiff, CloseValuesArePrintedWithEnoughDigitsToTellThemApart) {
+  core::Config a = core::paper_config(), b = a;
+  b.k14[1] = core::Gain::from_raw(a.k14[1].raw() + 1);  // one LSB, 6e-8
+  for (const auto& k : rp::config_keys(a, b)) {
+    if (k.name == "k2") {
+      EXPECT_NE(k.text_a, k.text_b);
+    }
+  }
+}
+
+TEST(ReplayDiff, FiguresCountEveryRecordInItsStateAndFindSettlingAsTheRunnerDoes) {
+  LoggedRun run = make_run(400);
+  for (std::size_t k = 0; k < run.records.size(); ++k) {
+    auto& r = run.records[k];
+    r.state = k < 50 ? 1 : (k < 300 ? 3 : 4);
+    // Seam errors decaying as e^(-k/50) from 1 mm, 1 mm, 10 mrad: inside 0.1 mm, 1 mrad from k = 116.
+    const double d = std::exp(-static_cast<double>(k) / 50.0);
+    r.e1 = static_cast<std::int32_t>(std::lround(1e-3 * d * 8589934592.0));
+    r.e2 = static_cast<std::int32_t>(std::lround(-1e-3 * d * 8589934592.0));
+    r.e3 = static_cast<std::int32_t>(std::lround(1e-2 * d * 268435456.0));
+  }
+  const auto c = parse(rp::encode_log(run.header, run.records));
+  const rp::LogFigures f = rp::log_figures(c);
+  EXPECT_EQ(f.ticks, 400u);
+  std::size_t sum = 0;
+  for (auto n : f.state_ticks) sum += n;
+  EXPECT_EQ(sum, f.ticks);
+  EXPECT_EQ(f.state_ticks[1], 50u);
+  EXPECT_EQ(f.state_ticks[3], 250u);
+  EXPECT_EQ(f.state_ticks[4], 100u);
+  ASSERT_EQ(f.events.size(), 3u);
+  EXPECT_EQ(f.events[1].tick, 50u);
+  EXPECT_EQ(f.events[2].to, 4u);
+  EXPECT_DOUBLE_EQ(f.duration, 3.99);  // 399 ticks of T = 0.01 (the Config's word read back as 0.01)
+  // The runner's clock on the same errors.
+  wmm::sim::SettlingClock clock;
+  for (const auto& r : c.records) {
+    clock.add(r.tick, 0.01, std::ldexp(double(r.e1), -33), std::ldexp(double(r.e2), -33), std::ldexp(double(r.e3), -28));
+  }
+  EXPECT_EQ(f.settling_time, clock.time());
+  EXPECT_EQ(f.settling_time, 1.16);
+  EXPECT_NEAR(f.max_abs[1], 1e-3, 1e-9);
+  EXPECT_NEAR(f.final[1], -1e-3 * std::exp(-399.0 / 50), 1e-9);
+  EXPECT_NEAR(f.steady[0], 1e-3 * std::exp(-360.0 / 50), 1e-9);  // max over the last 40 of 400 records
+}
+
+TEST(ReplayDiff, SettlingClockIsTheSummarysDefinition) {
+  wmm::sim::SettlingClock c;
+  c.add(0, 0.01, 1e-3, 0, 0);
+  EXPECT_FALSE(c.time());
+  c.add(1, 0.01, 5e-5, -5e-5, 5e-4);
+  EXPECT_EQ(c.time(), 0.01);
+  c.add(2, 0.01, 0, 2e-4, 0);  // out again: not settled
+  EXPECT_FALSE(c.time());
+  c.add(382, 0.01, 0, 0, 0);
+  EXPECT_EQ(c.time(), 3.82);  // k/(1/T), as the summary writes it
 }

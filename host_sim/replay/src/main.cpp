@@ -1,10 +1,11 @@
 // wmm-replay: flight-recorder logs (docs/telemetry.md). Re-runs the fixed-point core on a log's
 // inputs from its configuration and checks every output word; what-if runs with other gains,
-// γ's, wheel law or initial estimates; decoding to CSV; a summary of the log.
+// γ's, wheel law or initial estimates; decoding to CSV; a summary of the log; two logs compared.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -14,6 +15,7 @@
 #include <CLI/CLI.hpp>
 
 #include "wmm/core/paper_config.hpp"
+#include "wmm/replay/diff.hpp"
 #include "wmm/replay/log_io.hpp"
 #include "wmm/replay/replay.hpp"
 #include "wmm/sim/atomic_file.hpp"
@@ -23,40 +25,15 @@
 #ifndef WMM_REPLAY_PLOT_SCRIPT
 #define WMM_REPLAY_PLOT_SCRIPT "tools/replay-plot"
 #endif
+#ifndef WMM_REPLAY_DIFF_PLOT_SCRIPT
+#define WMM_REPLAY_DIFF_PLOT_SCRIPT "tools/replay-diff-plot"
+#endif
 
 using namespace wmm;
 using namespace wmm::replay;
 namespace sim = wmm::sim;
 
 namespace {
-
-const char* law_name(core::WheelLaw l) {
-  switch (l) {
-    case core::WheelLaw::paper: return "paper";
-    case core::WheelLaw::pe: return "pe";
-    case core::WheelLaw::frozen: return "frozen";
-  }
-  return "?";
-}
-
-const char* source_name(wire::LogSource s) {
-  switch (s) {
-    case wire::LogSource::board: return "board";
-    case wire::LogSource::qemu: return "qemu";
-    case wire::LogSource::host_sim: return "host simulator";
-    case wire::LogSource::pil_host: return "PIL run (host side)";
-  }
-  return "?";
-}
-
-std::string build_of(const wire::LogHeader& h) { return std::string(h.build_id.data(), strnlen(h.build_id.data(), h.build_id.size())); }
-
-double period_of(const LogContents& c, std::size_t record) {
-  for (auto it = c.segments.rbegin(); it != c.segments.rend(); ++it) {
-    if (it->first_record <= record) return sim::to_double(it->header.config.period);
-  }
-  return 0.01;
-}
 
 // Reads the log; prints its problems; returns 3 (and prints why) when nothing can be used.
 int load(const std::string& path, LogContents& c, bool quiet_issues = false) {
@@ -324,16 +301,82 @@ int summary_command(const std::string& path) {
   return 0;
 }
 
+struct DiffArgs {
+  std::string a, b, plot, json;
+};
+
+// '…' for /bin/sh, quotes inside closed and reopened.
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return q + "'";
+}
+
+std::string check_diff_usage(const DiffArgs& d) {
+  if (!d.plot.empty()) {
+    const std::string ext = std::filesystem::path(d.plot).extension().string();
+    if (ext != ".png" && ext != ".svg") return "--plot " + d.plot + ": the file name must end in .png or .svg";
+  }
+  return {};
+}
+
+// Exit status: 0 compared (whether or not they differ), 1 a log missing or unusable, or a
+// failed output.
+int diff_command(const DiffArgs& d) {
+  LogContents ca, cb;
+  for (const auto* p : {&d.a, &d.b}) {
+    std::error_code ec;
+    if (!std::filesystem::exists(*p, ec)) {
+      std::cerr << "wmm-replay: error: " << *p << ": no such file\n";
+      return 1;
+    }
+  }
+  try {
+    if (load(d.a, ca) != 0) return 1;
+    if (load(d.b, cb) != 0) return 1;
+    std::cout << diff_text(d.a, ca, d.b, cb);
+    if (!d.json.empty()) {
+      sim::write_file_atomically(d.json, diff_json(d.a, ca, d.b, cb));
+      std::cout << "json: " << d.json << "\n";
+    }
+    if (!d.plot.empty()) {
+      // The two logs' seam errors as CSV in a private folder, plotted by tools/replay-diff-plot.
+      std::string tmpl = (std::filesystem::temp_directory_path() / "wmm-replay-diff.XXXXXX").string();
+      if (mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("cannot make a temporary folder for the plot");
+      const std::filesystem::path dir(tmpl);
+      struct Cleanup {
+        std::filesystem::path dir;
+        ~Cleanup() {
+          std::error_code ec;
+          std::filesystem::remove_all(dir, ec);
+        }
+      } cleanup{dir};
+      write_seam_errors_csv((dir / "a.csv").string(), ca);
+      write_seam_errors_csv((dir / "b.csv").string(), cb);
+      const std::string cmd = "/usr/bin/python3 " + shell_quote(WMM_REPLAY_DIFF_PLOT_SCRIPT) + " " +
+                              shell_quote((dir / "a.csv").string()) + " " + shell_quote((dir / "b.csv").string()) +
+                              " --labels " + shell_quote(d.a) + " " + shell_quote(d.b) + " --out " + shell_quote(d.plot);
+      if (std::system(cmd.c_str()) != 0) throw std::runtime_error("plot failed: " + cmd);
+      std::cout << "plot: " << d.plot << "\n";
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "wmm-replay: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   // `wmm-replay LOG ...` is `wmm-replay replay LOG ...`.
   std::vector<std::string> args(argv + 1, argv + argc);
-  if (!args.empty() && args[0] != "replay" && args[0] != "decode" && args[0] != "summary" && args[0] != "-h" &&
+  if (!args.empty() && args[0] != "replay" && args[0] != "decode" && args[0] != "summary" && args[0] != "diff" &&
+      args[0] != "-h" &&
       args[0] != "--help") {
     args.insert(args.begin(), "replay");
   }
-  CLI::App app{"wmm-replay: flight-recorder logs (docs/telemetry.md): replay bit for bit, what-if, decode, summary.\n"
+  CLI::App app{"wmm-replay: flight-recorder logs (docs/telemetry.md): replay bit for bit, what-if, decode, summary, diff.\n"
                "  wmm-replay LOG [options]          same as wmm-replay replay LOG"};
   app.require_subcommand(1);
   ReplayArgs ra;
@@ -354,10 +397,19 @@ int main(int argc, char** argv) {
   std::string slog;
   auto* sum = app.add_subcommand("summary", "ticks, duration, gaps (exact missing ranges), CRC and frame errors, supervisor events");
   sum->add_option("log", slog, "log file")->required();
+  DiffArgs da;
+  auto* dif = app.add_subcommand("diff", "compare two logs: the core Config keys that differ (robot-file names, docs/robot.md), "
+                                         "then ticks, duration, settling, seam errors, final estimates, supervisor states "
+                                         "of each side by side (A, B, B-A)");
+  dif->add_option("log_a", da.a, "first log (A)")->required();
+  dif->add_option("log_b", da.b, "second log (B)")->required();
+  dif->add_option("--plot", da.plot, "PNG or SVG of both logs' e1, e2, e3 against t (/usr/bin/python3 + matplotlib)");
+  dif->add_option("--json", da.json, "the same comparison as JSON (schema wmm-replay-diff/1)");
   std::vector<const char*> av{argv[0]};
   for (auto& s : args) av.push_back(s.c_str());
   app.footer("Exit status of replay: 0 every output matches, 1 mismatch, 2 stopped at a gap or nothing compared, "
-             "3 unreadable log or a failed command; of every command: " + std::to_string(sim::kUsageError) +
+             "3 unreadable log or a failed command; of diff: 0 compared (whether or not the logs differ), 1 a log missing or "
+             "unreadable or a failed output; of every command: " + std::to_string(sim::kUsageError) +
              " usage error (unknown option, missing or bad value, options that do not go together), before any work.\n");
   if (const int rc = sim::parse_command_line(app, static_cast<int>(av.size()), av.data()); rc >= 0) return rc;
   if (*rep) {
@@ -365,6 +417,13 @@ int main(int argc, char** argv) {
       std::cerr << "wmm-replay: usage error: " << why << "\nRun with --help for more information.\n";
       return sim::kUsageError;
     }
+  }
+  if (*dif) {
+    if (const std::string why = check_diff_usage(da); !why.empty()) {
+      std::cerr << "wmm-replay: usage error: " << why << "\nRun with --help for more information.\n";
+      return sim::kUsageError;
+    }
+    return diff_command(da);
   }
   try {
     if (*dec) return decode_command(dlog, dcsv);

@@ -63,6 +63,21 @@ struct Summary {
 inline constexpr double kSettleSeam = 1e-4;     // m, |e1| and |e2|
 inline constexpr double kSettleHeading = 1e-3;  // rad, |e3|
 
+// k·T as a reader writes it: k/(1/T) when 1/T is a whole number (3.82 s, not 3.8200000000000003).
+[[nodiscard]] double report_time(std::uint32_t k, double period);
+
+// Summary::settling_time, tick by tick: add every tick's seam error in order; time() is the first
+// tick's report_time from which |e1|,|e2| < kSettleSeam and |e3| < kSettleHeading held to the last
+// tick added (none while the last one is outside). run() and wmm-replay diff both use it.
+class SettlingClock {
+ public:
+  void add(std::uint32_t k, double period, double e1, double e2, double e3);
+  [[nodiscard]] std::optional<double> time() const { return since_; }
+
+ private:
+  std::optional<double> since_;
+};
+
 struct RunOptions {
   int substeps = 10;
   std::function<void(const TraceRow&)> on_row;                     // every row, in order
