@@ -356,6 +356,7 @@ int diff_command(const DiffArgs& d) {
       const std::string cmd = "/usr/bin/python3 " + shell_quote(WMM_REPLAY_DIFF_PLOT_SCRIPT) + " " +
                               shell_quote((dir / "a.csv").string()) + " " + shell_quote((dir / "b.csv").string()) +
                               " --labels " + shell_quote(d.a) + " " + shell_quote(d.b) + " --out " + shell_quote(d.plot);
+      std::cout.flush();  // the comparison before the script's own line
       if (std::system(cmd.c_str()) != 0) throw std::runtime_error("plot failed: " + cmd);
       std::cout << "plot: " << d.plot << "\n";
     }
@@ -405,6 +406,9 @@ int main(int argc, char** argv) {
   dif->add_option("log_b", da.b, "second log (B)")->required();
   dif->add_option("--plot", da.plot, "PNG or SVG of both logs' e1, e2, e3 against t (/usr/bin/python3 + matplotlib)");
   dif->add_option("--json", da.json, "the same comparison as JSON (schema wmm-replay-diff/1)");
+  dif->footer("Settling time and seam errors as wmm-sim's summary defines them (docs/telemetry.md). Exit status: 0 compared "
+              "(whether or not the logs differ), 1 a log missing or unreadable or a failed output, " +
+              std::to_string(sim::kUsageError) + " usage error.\n");
   std::vector<const char*> av{argv[0]};
   for (auto& s : args) av.push_back(s.c_str());
   app.footer("Exit status of replay: 0 every output matches, 1 mismatch, 2 stopped at a gap or nothing compared, "
