@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -283,7 +284,17 @@ std::string events_text(const LogFigures& f) {
 
 }  // namespace
 
+namespace {
+
+void need_header(const std::string& name, const LogContents& c) {
+  if (c.segments.empty()) throw std::invalid_argument(name + ": no log header (not a flight-recorder log?)");
+}
+
+}  // namespace
+
 std::string diff_text(const std::string& name_a, const LogContents& a, const std::string& name_b, const LogContents& b) {
+  need_header(name_a, a);
+  need_header(name_b, b);
   std::ostringstream o;
   const LogFigures fa = log_figures(a), fb = log_figures(b);
   o << "A: " << name_a << ": " << source_name(fa.source) << ", build \"" << fa.build << "\", " << fa.segments << " segment(s)\n";
@@ -385,6 +396,8 @@ nlohmann::ordered_json figures_json(const std::string& name, const LogFigures& f
 }  // namespace
 
 std::string diff_json(const std::string& name_a, const LogContents& a, const std::string& name_b, const LogContents& b) {
+  need_header(name_a, a);
+  need_header(name_b, b);
   nlohmann::ordered_json j;
   j["schema"] = "wmm-replay-diff/1";
   nlohmann::ordered_json cfg = nlohmann::ordered_json::array();

@@ -69,7 +69,8 @@ struct LogFigures {
 
 LogFigures log_figures(const LogContents& c);
 
-// The printed comparison of `wmm-replay diff` (names are the two files as given).
+// The printed comparison of `wmm-replay diff` (names are the two files as given); throws
+// std::invalid_argument when a log has no header.
 std::string diff_text(const std::string& name_a, const LogContents& a, const std::string& name_b, const LogContents& b);
 // The same, machine-readable (`--json`): "configuration", "a", "b", "difference".
 std::string diff_json(const std::string& name_a, const LogContents& a, const std::string& name_b, const LogContents& b);
