@@ -103,9 +103,9 @@ wmm_expect(sweep_relative_grid_values_are_decimal --rc 0
 # wmm-replay diff: two logs or a usage error; a missing or unreadable log is named, exit 1.
 wmm_expect(replay_diff_one_file_is_usage_error --rc ${_usage} --has "log_b is required" --lacks "configuration"
   -- ${_replay} diff ${_out}/sitl.wmmlog)
-wmm_expect(replay_diff_missing_file --rc 1 --has "error: ${_out}/none.wmmlog: no such file" --lacks "configuration"
+wmm_expect(replay_diff_missing_file --rc 3 --has "error: ${_out}/none.wmmlog: no such file" --lacks "configuration"
   -- ${_replay} diff ${_out}/sitl.wmmlog ${_out}/none.wmmlog)
-wmm_expect(replay_diff_not_a_log --rc 1 --has "error: ${CMAKE_SOURCE_DIR}/README.md: no log header" --lacks "configuration"
+wmm_expect(replay_diff_not_a_log --rc 3 --has "error: ${CMAKE_SOURCE_DIR}/README.md: no log header" --lacks "configuration"
   -- ${_replay} diff ${CMAKE_SOURCE_DIR}/README.md ${_out}/sitl.wmmlog)
 wmm_expect(replay_diff_plot_needs_png_or_svg --rc ${_usage} --has "usage error: --plot .*must end in .png or .svg"
   --lacks "configuration" --no-path ${_out}/d.pdf

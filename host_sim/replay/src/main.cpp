@@ -320,20 +320,20 @@ std::string check_diff_usage(const DiffArgs& d) {
   return {};
 }
 
-// Exit status: 0 compared (whether or not they differ), 1 a log missing or unusable, or a
-// failed output.
+// Exit status: 0 compared (whether or not they differ), 3 a log missing or unreadable (as for
+// the other subcommands), 1 a failed output.
 int diff_command(const DiffArgs& d) {
   LogContents ca, cb;
   for (const auto* p : {&d.a, &d.b}) {
     std::error_code ec;
     if (!std::filesystem::exists(*p, ec)) {
       std::cerr << "wmm-replay: error: " << *p << ": no such file\n";
-      return 1;
+      return 3;
     }
   }
   try {
-    if (load(d.a, ca) != 0) return 1;
-    if (load(d.b, cb) != 0) return 1;
+    if (load(d.a, ca) != 0) return 3;
+    if (load(d.b, cb) != 0) return 3;
     std::cout << diff_text(d.a, ca, d.b, cb);
     if (!d.json.empty()) {
       sim::write_file_atomically(d.json, diff_json(d.a, ca, d.b, cb));
