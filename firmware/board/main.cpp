@@ -3,12 +3,9 @@
 // (which also accepts a new config while not tracking). The seam tracker talks on USART2.
 #include "wmm/core/controller.hpp"
 #include "wmm/core/paper_config.hpp"
-#include "wmm/fw/build_id.hpp"
-#include "wmm/fw/control_app.hpp"
-#include "wmm/fw/operator.hpp"
-#include "wmm/fw/reports.hpp"
+#include "wmm/fw/board_pacing.hpp"
+#include "wmm/fw/main_loop.hpp"
 #include "wmm/fw/schedule.hpp"
-#include "wmm/fw/tick_monitor.hpp"
 #include "wmm/fw/wheel_drive.hpp"
 #include "wmm/hal/link/host_link.hpp"
 #include "wmm/hal/link/seam_link.hpp"
@@ -18,7 +15,6 @@
 #include "wmm/hal/stm32/servos.hpp"
 #include "wmm/hal/stm32/timing.hpp"
 #include "wmm/hal/stm32/usart.hpp"
-#include "wmm/wire/log.hpp"
 #include "wmm/hal/stm32/wheel_pwm.hpp"
 #ifdef WMM_BOARD_STUB_SENSORS
 #include "stub_sensors.hpp"
@@ -55,7 +51,15 @@ struct BoardHal {
   JointBackend joints;
   Wheels wheels;
   st::GpioOutput<> torch;
+  st::Usart<>* host_uart = nullptr;
+  st::Usart<>* seam_uart = nullptr;
+  // What the Status frame reports of the board.
+  [[nodiscard]] std::uint32_t seam_link_errors() const { return seam.errors().total() + seam.sequence().gaps(); }
+  [[nodiscard]] std::uint32_t uart_overruns() const { return host_uart->overruns() + seam_uart->overruns(); }
+  [[nodiscard]] static std::uint32_t stack_used() { return wmm_rt_stack_used(); }
 };
+
+using Pacing = fw::BoardPacing<st::SysTickTimer<>, st::IndependentWatchdog<>>;
 
 // Shared with SysTick_Handler (set by main before the interrupt is enabled): the ISR reaches the
 // inner loop and the tick only through these.
@@ -97,93 +101,30 @@ int main() {
       JointBackend(st::block<st::TimRegs>(st::addr::kTim5), st::block<st::AdcRegs>(st::addr::kAdc1),
                    g_clock.apb1_timer_hz, cal),
       Wheels(encoders, pwm, fw::WheelPiConfig{}),
-      st::GpioOutput<>(st::block<st::GpioRegs>(st::addr::kGpioB), st::pin_of(st::PinRole::torch).pin)};
+      st::GpioOutput<>(st::block<st::GpioRegs>(st::addr::kGpioB), st::pin_of(st::PinRole::torch).pin),
+      &host_uart, &seam_uart};
   board.torch.start();
   board.joints.start();
 
-  st::DwtCycleCounter<> cycles(st::block<st::DwtRegs>(st::addr::kDwt),
-                               st::block<st::Reg>(st::addr::kDemcr));
+  static st::DwtCycleCounter<> cycles(st::block<st::DwtRegs>(st::addr::kDwt), st::block<st::Reg>(st::addr::kDemcr));
   cycles.start();
   static hal::HostLink<st::Usart<>> link(host_uart);
-  // Until the host sends another config: the paper's robot with the wheel law that converges
-  // and the board's own limits (robots/paper.json); the operator starts the weld.
-  wire::BoardConfig config{core::paper_config(core::WheelLaw::pe), wire::BoardLimits{}};
-  static fw::ControlApp<BoardHal> app(board, fw::supervisor_limits(config.limits));
-  app.configure(config.core);
-  app.set_limits(config.limits);
-  board.wheels.set_encoder_checks(fw::encoder_checks(config.limits));
-
-  fw::PeriodicSchedule schedule({kInnerHz, g_clock.sysclk_hz, kWatchdogMs});
-  (void)schedule.set_period(config.core.period);  // 10 ms: whole ms, covered by the watchdog
-  fw::TickMonitor& monitor = schedule.monitor();
-
+  static fw::PeriodicSchedule schedule({kInnerHz, g_clock.sysclk_hz, kWatchdogMs});
   static st::SysTickTimer<> tick(st::block<st::SysTickRegs>(st::addr::kSysTick), g_clock.sysclk_hz);
+  static st::IndependentWatchdog<> watchdog(st::block<st::IwdgRegs>(st::addr::kIwdg));
+  static Pacing pacing(schedule, tick, watchdog);
+  // Flight recorder (docs/telemetry.md): a log header at boot and after every accepted config,
+  // a log record every tick; a capture of USART1 is a log file for wmm-replay.
+  static fw::MainLoop<BoardHal, st::Usart<>, st::DwtCycleCounter<>, Pacing> loop(
+      board, link, cycles, pacing, fw::LoopOptions{g_clock.sysclk_hz, 100, true, wire::LogSource::board});
+
   g_tick = &tick;
   g_wheels = &board.wheels;
   tick.start(kInnerHz);
-  st::IndependentWatchdog<> watchdog(st::block<st::IwdgRegs>(st::addr::kIwdg));
   watchdog.start(kWatchdogMs);
-  link.send(wire::Hello{fw::build_id(), 1, static_cast<std::uint8_t>(app.supervisor().state())});
-  // Flight recorder (docs/telemetry.md): a log header now and after every accepted config, a
-  // log record every tick; a capture of USART1 is a log file for wmm-replay.
-  const auto send_log_header = [&](const core::Config& c) {
-    wire::LogHeader h;
-    h.build_id = fw::build_id();
-    h.source = wire::LogSource::board;
-    h.config = c;
-    link.send(h);
-  };
-  send_log_header(config.core);
-
-  std::uint32_t ticks = 0;
-  fw::OperatorRequests operator_requests;  // start/stop/clear from USART1 (wire::OperatorCommand)
-  fw::EventReports events;
-  for (;;) {
-    switch (link.poll()) {
-      case hal::LinkEvent::config: {
-        if (app.supervisor().state() == fw::State::tracking) break;  // never swap the law mid-weld
-        wire::ErrorReport refusal = fw::config_refusal(link.config());
-        if (refusal.code == wire::ErrorCode::none) {
-          const core::ConfigError err = schedule.set_period(link.config().core.period);
-          if (err != core::ConfigError::kOk) refusal = {wire::ErrorCode::bad_config, 0, 0, static_cast<std::uint32_t>(err)};
-        }
-        if (refusal.code != wire::ErrorCode::none) {  // telemetry only: the board keeps its config
-          link.send(refusal);
-          break;
-        }
-        config = link.config();
-        app.configure(config.core);
-        app.set_limits(config.limits);
-        board.wheels.set_encoder_checks(fw::encoder_checks(config.limits));
-        send_log_header(config.core);
-        operator_requests.on_start();  // a config from the operator's station means "weld with this"
-        break;
-      }
-      case hal::LinkEvent::command: operator_requests.on_command(link.command().code); break;
-      case hal::LinkEvent::sensor:  // the host link carries no sensors on the board
-      case hal::LinkEvent::none: break;
-    }
-    if (!schedule.due(tick.take())) continue;
-    monitor.tick_started(cycles.now());
-    fw::TickStatus status;
-    operator_requests.apply(status);
-    status.overrun_fault = monitor.fault();
-    status.link_fault = false;  // telemetry loss must not stop a weld; it is counted instead
-    const wire::ActuatorFrame& f = app.tick(ticks, status, 0u);
-    operator_requests.after_tick(app.supervisor().state());
-    monitor.tick_finished(cycles.now());
-    // After tick_finished: kFwOverrun covers a late start and a long tick of this same tick.
-    if (monitor.overrun_last_tick()) app.add_fw_flags(wire::kFwOverrun);
-    events.after_tick(monitor, app.supervisor(), [&](const wire::ErrorReport& e) { link.send(e); });
-    link.send(f);
-    link.send(wire::make_log_record(ticks, app.last_inputs(), board.wheels.counts(), app.last_sensor_valid(),
-                                    app.last_outputs(), app.last_stepped(), f.state, f.fw_flags));
-    if (++ticks % 100u == 0u) {
-      const wire::SequenceCheck& sq = board.seam.sequence();
-      link.send(wire::Status{ticks, wmm_rt_stack_used(), monitor.worst_duration(), monitor.overruns(),
-                             link.errors().total(), g_clock.sysclk_hz, board.seam.errors().total() + sq.gaps(),
-                             host_uart.overruns() + seam_uart.overruns()});
-    }
-    watchdog.kick();
-  }
+  // Until the host sends another config: the paper's robot with the wheel law that converges
+  // and the board's own limits (robots/paper.json); the operator starts the weld. 10 ms: whole
+  // ms, covered by the watchdog.
+  (void)loop.boot_with(wire::BoardConfig{core::paper_config(core::WheelLaw::pe), wire::BoardLimits{}});
+  for (;;) loop.run_once();
 }

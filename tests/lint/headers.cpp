@@ -3,11 +3,13 @@
 // instantiated with the backends the board and QEMU images use. tools/lint fails if a header
 // under hal/include or firmware/include is missing from this list.
 #include "wmm/fw/board_limits.hpp"
+#include "wmm/fw/board_pacing.hpp"
 #include "wmm/fw/build_id.hpp"
 #include "wmm/fw/control_app.hpp"
 #include "wmm/fw/input_checks.hpp"
 #include "wmm/fw/link_watch.hpp"
 #include "wmm/fw/lockstep_node.hpp"
+#include "wmm/fw/main_loop.hpp"
 #include "wmm/fw/operator.hpp"
 #include "wmm/fw/reports.hpp"
 #include "wmm/fw/schedule.hpp"

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "wmm/fw/lockstep_node.hpp"
+#include "wmm/fw/main_loop.hpp"
 #include "wmm/pil/backend.hpp"
 #include "wmm/pil/fault_events.hpp"
 #include "wmm/pil/session.hpp"
@@ -33,6 +34,7 @@ struct MemorySerial {
 // and the end of each tick, so a tick lasts exactly `step`.
 struct SimCycles {
   std::uint32_t t = 0, step = 0;
+  void start() {}
   std::uint32_t now() { return t += step; }
 };
 
@@ -50,12 +52,73 @@ fw::LockstepOptions node_options() {
   return o;
 }
 
+// SITL's role backends: the sensors come in the lockstep sensor frame (as in wmm_qemu); the
+// servo, wheel and torch commands the firmware gives are what the host plant's actuator models
+// receive (the tick's output is built from them).
+struct PlantCommands {
+  std::array<core::Rate, 3> joint_rates{};
+  std::array<core::WheelRate, 2> wheel_speeds{};
+  bool braked = true;
+  bool torch = false;
+};
+struct SitlJoints {
+  hal::FrameJoints in;
+  PlantCommands* out;
+  [[nodiscard]] hal::JointReading read() const { return in.read(); }
+  void set_targets(const std::array<core::Angle, 3>&, const std::array<core::Rate, 3>& rates) { out->joint_rates = rates; }
+};
+struct SitlWheels {
+  hal::FrameWheels in;
+  PlantCommands* out;
+  void set_speeds(const std::array<core::WheelRate, 2>& w) {
+    out->wheel_speeds = w;
+    out->braked = false;
+  }
+  void brake() {
+    out->wheel_speeds = {};
+    out->braked = true;
+  }
+  [[nodiscard]] bool feedback_valid() const { return in.feedback_valid(); }
+};
+struct SitlTorch {
+  PlantCommands* out;
+  void set(bool on) { out->torch = on; }
+};
+struct SitlHal {
+  hal::FrameSeam seam;
+  SitlJoints joints;
+  SitlWheels wheels;
+  SitlTorch torch;
+  SitlHal(const wire::SensorFrame& f, PlantCommands& c) : seam{&f}, joints{{&f}, &c}, wheels{{&f}, &c}, torch{&c} {}
+};
+static_assert(hal::JointServos<SitlJoints> && hal::WheelDrive<SitlWheels> && hal::TorchOutput<SitlTorch>);
+
+// The commands override the frame's set-points; they must be the same words (the frame is what
+// PIL drives the plant with).
+void drive_with(sim::TickOutput& out, const PlantCommands& c) {
+  for (std::size_t i = 0; i < 3; ++i) {
+    out.theta_dot[i] = sim::to_double(c.joint_rates[i]);
+    if (out.raw) out.raw->theta_dot[i] = c.joint_rates[i].raw();
+  }
+  out.omega_rw = sim::to_double(c.wheel_speeds[0]);
+  out.omega_lw = sim::to_double(c.wheel_speeds[1]);
+  if (out.raw) {
+    out.raw->omega_rw = c.wheel_speeds[0].raw();
+    out.raw->omega_lw = c.wheel_speeds[1].raw();
+  }
+}
+
 }  // namespace
 
 struct SitlBackend::Impl {
   MemorySerial serial;
   SimCycles cycles;
-  fw::LockstepNode<MemorySerial, SimCycles, NoStack> node{serial, cycles, NoStack{}, node_options()};
+  PlantCommands commands;
+  hal::HostLink<MemorySerial> link{serial};
+  SitlHal roles{link.sensor(), commands};
+  fw::LockstepPacing pacing{node_options()};
+  fw::MainLoop<SitlHal, MemorySerial, SimCycles, fw::LockstepPacing> node{
+      roles, link, cycles, pacing, fw::LoopOptions{kCounterHz, 100, false, wire::LogSource::host_sim}};
   wire::FrameDecoder decoder;
   std::uint16_t seq = 0;
   double period = 0;
@@ -74,7 +137,7 @@ struct SitlBackend::Impl {
   std::pair<std::vector<wire::ErrorReport>, std::optional<wire::ActuatorFrame>> exchange(
       const std::vector<std::uint8_t>& bytes) {
     serial.rx.insert(serial.rx.end(), bytes.begin(), bytes.end());
-    while (!serial.rx.empty()) node.poll();
+    while (!serial.rx.empty()) node.run_once();
     std::vector<wire::ErrorReport> reports;
     std::optional<wire::ActuatorFrame> answer;
     for (const std::uint8_t b : serial.tx) {
@@ -113,7 +176,16 @@ sim::TickOutput SitlBackend::step(const sim::TickInput& in) {
   if (in.link == sim::TickInput::Link::drop) bytes.clear();
   if (in.link == sim::TickInput::Link::corrupt) flip_payload_bit(bytes.data(), bytes.size());
   const auto [reports, frame] = m.exchange(bytes);
-  return m.trace.on_tick(in.tick, reports, frame);
+  sim::TickOutput out = m.trace.on_tick(in.tick, reports, frame);
+  if (frame) {
+    const sim::TickOutput framed = out;
+    drive_with(out, m.commands);
+    if (out.theta_dot != framed.theta_dot || out.omega_rw != framed.omega_rw || out.omega_lw != framed.omega_lw) {
+      throw std::logic_error("sitl: the actuator commands differ from the actuator frame at tick " +
+                             std::to_string(in.tick));
+    }
+  }
+  return out;
 }
 
 std::vector<sim::FirmwareEvent> SitlBackend::take_events() { return impl_->trace.take_events(); }
