@@ -6,11 +6,10 @@
 #include <stdexcept>
 #include <utility>
 
-#include "wmm/fw/lockstep_node.hpp"
-#include "wmm/fw/main_loop.hpp"
 #include "wmm/pil/backend.hpp"
 #include "wmm/pil/fault_events.hpp"
 #include "wmm/pil/session.hpp"
+#include "wmm/pil/sitl_node.hpp"
 #include "wmm/sim/core_config.hpp"
 #include "wmm/sim/quantize.hpp"
 
@@ -52,47 +51,6 @@ fw::LockstepOptions node_options() {
   return o;
 }
 
-// SITL's role backends: the sensors come in the lockstep sensor frame (as in wmm_qemu); the
-// servo, wheel and torch commands the firmware gives are what the host plant's actuator models
-// receive (the tick's output is built from them).
-struct PlantCommands {
-  std::array<core::Rate, 3> joint_rates{};
-  std::array<core::WheelRate, 2> wheel_speeds{};
-  bool braked = true;
-  bool torch = false;
-};
-struct SitlJoints {
-  hal::FrameJoints in;
-  PlantCommands* out;
-  [[nodiscard]] hal::JointReading read() const { return in.read(); }
-  void set_targets(const std::array<core::Angle, 3>&, const std::array<core::Rate, 3>& rates) { out->joint_rates = rates; }
-};
-struct SitlWheels {
-  hal::FrameWheels in;
-  PlantCommands* out;
-  void set_speeds(const std::array<core::WheelRate, 2>& w) {
-    out->wheel_speeds = w;
-    out->braked = false;
-  }
-  void brake() {
-    out->wheel_speeds = {};
-    out->braked = true;
-  }
-  [[nodiscard]] bool feedback_valid() const { return in.feedback_valid(); }
-};
-struct SitlTorch {
-  PlantCommands* out;
-  void set(bool on) { out->torch = on; }
-};
-struct SitlHal {
-  hal::FrameSeam seam;
-  SitlJoints joints;
-  SitlWheels wheels;
-  SitlTorch torch;
-  SitlHal(const wire::SensorFrame& f, PlantCommands& c) : seam{&f}, joints{{&f}, &c}, wheels{{&f}, &c}, torch{&c} {}
-};
-static_assert(hal::JointServos<SitlJoints> && hal::WheelDrive<SitlWheels> && hal::TorchOutput<SitlTorch>);
-
 // The commands override the frame's set-points; they must be the same words (the frame is what
 // PIL drives the plant with).
 void drive_with(sim::TickOutput& out, const PlantCommands& c) {
@@ -113,12 +71,8 @@ void drive_with(sim::TickOutput& out, const PlantCommands& c) {
 struct SitlBackend::Impl {
   MemorySerial serial;
   SimCycles cycles;
-  PlantCommands commands;
-  hal::HostLink<MemorySerial> link{serial};
-  SitlHal roles{link.sensor(), commands};
-  fw::LockstepPacing pacing{node_options()};
-  fw::MainLoop<SitlHal, MemorySerial, SimCycles, fw::LockstepPacing> node{
-      roles, link, cycles, pacing, fw::LoopOptions{kCounterHz, 100, false, wire::LogSource::host_sim}};
+  SitlNode<MemorySerial, SimCycles> firmware{serial, cycles, node_options()};
+  fw::MainLoop<SitlHal, MemorySerial, SimCycles, fw::LockstepPacing>& node = firmware.loop;
   wire::FrameDecoder decoder;
   std::uint16_t seq = 0;
   double period = 0;
@@ -179,7 +133,7 @@ sim::TickOutput SitlBackend::step(const sim::TickInput& in) {
   sim::TickOutput out = m.trace.on_tick(in.tick, reports, frame);
   if (frame) {
     const sim::TickOutput framed = out;
-    drive_with(out, m.commands);
+    drive_with(out, m.firmware.commands);
     if (out.theta_dot != framed.theta_dot || out.omega_rw != framed.omega_rw || out.omega_lw != framed.omega_lw) {
       throw std::logic_error("sitl: the actuator commands differ from the actuator frame at tick " +
                              std::to_string(in.tick));

@@ -14,8 +14,12 @@
 
 namespace wmm::fw {
 
-// Hal: a struct with members seam, joints, wheels, torch modelling the hal roles.
-template <class Hal, class Ctrl = core::Controller>
+// The roles one control tick drives: members seam, joints, wheels and torch.
+template <class Hal>
+concept TickRoles = hal::SeamSensor<decltype(Hal::seam)> && hal::JointServos<decltype(Hal::joints)> &&
+                    hal::WheelDrive<decltype(Hal::wheels)> && hal::TorchOutput<decltype(Hal::torch)>;
+
+template <TickRoles Hal, class Ctrl = core::Controller>
 class ControlApp {
  public:
   ControlApp(Hal& hal, const SupervisorLimits& limits) : hal_(hal), supervisor_(limits) {}

@@ -48,10 +48,10 @@ concept Pacing = requires(P p, const P cp, const Link& link, hal::LinkEvent e, S
   { p.monitor() } -> std::same_as<TickMonitor&>;
 };
 
-// Hal: the roles ControlApp drives (seam, joints, wheels, torch). Optional members the loop uses
-// when present: wheels.counts() (the log's encoder counts), seam_link_errors(), uart_overruns(),
-// stack_used().
-template <class Hal, hal::SerialLink Serial, hal::CycleCounter Cycles, class Pace>
+// Hal: the roles ControlApp drives. Optional members the loop uses when present:
+// wheels.set_encoder_checks() and wheels.counts() (the log's encoder counts), seam_link_errors(),
+// uart_overruns(), stack_used().
+template <TickRoles Hal, hal::SerialLink Serial, hal::CycleCounter Cycles, class Pace>
   requires Pacing<Pace, hal::HostLink<Serial>>
 class MainLoop {
  public:

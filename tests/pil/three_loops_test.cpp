@@ -1,7 +1,8 @@
-// One main loop, two pacings: the same config, sensor readings, operator commands and faults
-// through the board's loop (fake role backends, the board's SysTick pacing with a fake timer)
-// and through the lockstep node that wmm_qemu and SITL run (sensors in frames) give the same
-// supervisor states, error reports and actuator frames, tick by tick.
+// One main loop, three images: the same config, sensor readings, operator commands and faults
+// through the board's loop (fake role backends, the board's SysTick pacing with a fake timer),
+// wmm_qemu's lockstep node (sensors in frames) and SITL's node (sensors in frames, actuator
+// commands to the plant) give the same supervisor states, error reports and actuator frames,
+// tick by tick.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,6 +16,7 @@
 #include "wmm/fw/lockstep_node.hpp"
 #include "wmm/fw/main_loop.hpp"
 #include "wmm/fw/schedule.hpp"
+#include "wmm/pil/sitl_node.hpp"
 
 namespace core = wmm::core;
 namespace fw = wmm::fw;
@@ -76,7 +78,10 @@ struct BoardWheels {
     speeds = s;
     braked = false;
   }
-  void brake() { braked = true; }
+  void brake() {
+    speeds = {};
+    braked = true;
+  }
   [[nodiscard]] bool feedback_valid() const { return r->encoders; }
 };
 struct BoardTorch {
@@ -195,7 +200,7 @@ struct BoardRig {
 
 }  // namespace
 
-TEST(MainLoop, BoardAndLockstepPacingsRunTheSameTicks) {
+TEST(MainLoop, BoardLockstepAndSitlRunTheSameTicks) {
   const std::vector<Step> steps = script();
 
   // The board: roles read the script's readings; SysTick pacing, one period per step.
@@ -214,17 +219,25 @@ TEST(MainLoop, BoardAndLockstepPacingsRunTheSameTicks) {
   fw::LockstepNode<FakeSerial, FakeCycles, NoStack> node(node_serial, node_cycles, NoStack{});
   w::FrameDecoder node_dec;
 
+  // SITL: the lockstep pacing, and roles that hand the commands to the plant.
+  FakeSerial sitl_serial;
+  FakeCycles sitl_cycles;
+  wmm::pil::SitlNode<FakeSerial, FakeCycles> sitl(sitl_serial, sitl_cycles, fw::LockstepOptions{});
+  w::FrameDecoder sitl_dec;
+
   std::uint16_t board_seq = 0, node_seq = 0;
   auto to_board = [&](const auto& m) {
     const auto f = frame(m, board_seq++);
     board_serial.rx.insert(board_serial.rx.end(), f.begin(), f.end());
   };
-  auto to_node = [&](const auto& m) {
+  auto to_node = [&](const auto& m) {  // the same frames to wmm_qemu's node and to SITL's
     const auto f = frame(m, node_seq++);
     node_serial.rx.insert(node_serial.rx.end(), f.begin(), f.end());
+    sitl_serial.rx.insert(sitl_serial.rx.end(), f.begin(), f.end());
   };
   auto run_node = [&] {
     while (!node_serial.rx.empty()) node.poll();
+    while (!sitl_serial.rx.empty()) sitl.loop.run_once();
   };
 
   to_board(config());
@@ -233,6 +246,7 @@ TEST(MainLoop, BoardAndLockstepPacingsRunTheSameTicks) {
   run_node();
   (void)sent(board_serial.tx, board_dec);
   (void)sent(node_serial.tx, node_dec);
+  (void)sent(sitl_serial.tx, sitl_dec);
 
   std::vector<std::string> states;
   for (std::size_t k = 0; k < steps.size(); ++k) {
@@ -260,11 +274,20 @@ TEST(MainLoop, BoardAndLockstepPacingsRunTheSameTicks) {
     const std::vector<std::string> b = sent(board_serial.tx, board_dec);
     const std::vector<std::string> n = sent(node_serial.tx, node_dec);
     ASSERT_EQ(b, n) << "step " << k;
+    ASSERT_EQ(sent(sitl_serial.tx, sitl_dec), n) << "step " << k;
     ASSERT_FALSE(b.empty()) << "step " << k;
     states.push_back(w::state_name(board_loop.app().frame().state));
     // The board's actuators did what its frame says.
     EXPECT_EQ(board.torch.on, (board_loop.app().frame().fw_flags & w::kFwTorchOn) != 0u) << "step " << k;
     EXPECT_EQ(board.wheels.braked, (board_loop.app().frame().fw_flags & w::kFwWheelsBraked) != 0u) << "step " << k;
+    // SITL's plant receives the board's commands.
+    const wmm::pil::PlantCommands& plant = sitl.commands;
+    EXPECT_EQ(plant.torch, board.torch.on) << "step " << k;
+    EXPECT_EQ(plant.braked, board.wheels.braked) << "step " << k;
+    EXPECT_EQ(plant.wheel_speeds, board.wheels.speeds) << "step " << k;
+    for (std::size_t i = 0; i < 3; ++i) {
+      EXPECT_EQ(plant.joint_rates[i].raw(), board_loop.app().frame().theta_dot[i]) << "step " << k;
+    }
   }
   EXPECT_EQ(dog.kicks, static_cast<int>(steps.size()));  // once per control tick
 
