@@ -33,6 +33,7 @@ fail() { echo "FAIL: $*"; exit 1; }
 
 board_pid=""
 start_board() {
+  : > "$DIR/board.out"  # exists before the background job opens it (sed below must not fail)
   "$SRC/tools/qemu-board" --image "$IMAGE" > "$DIR/board.out" 2> "$DIR/board.err" &
   board_pid=$!
   for _ in $(seq 100); do
