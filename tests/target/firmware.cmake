@@ -24,6 +24,14 @@ add_test(NAME pil.identity.usart.paper-straight
 set_tests_properties(pil.identity.usart.paper-straight PROPERTIES
   TIMEOUT 120 LABELS "qemu;identity;pil" PASS_REGULAR_EXPRESSION "SIL and PIL identical")
 
+# A one-hour weld (about a minute under QEMU): identical, no link error across five wraps of the
+# sequence numbers, a steady stack watermark, estimates inside their bounds.
+add_test(NAME pil.long_weld
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/long_weld.sh ${_pil_compare} ${WMM_HOST_BUILD_DIR}/host_sim/wmm-sim
+          $<TARGET_FILE:wmm_qemu> ${_scenarios}/long/weld-1h.json ${CMAKE_CURRENT_BINARY_DIR}/long_weld)
+set_tests_properties(pil.long_weld PROPERTIES TIMEOUT 600 LABELS "qemu;pil;long"
+                     PASS_REGULAR_EXPRESSION "long weld: 360001 ticks, SIL and PIL identical" FAIL_REGULAR_EXPRESSION "FAIL: ")
+
 # The comparison can fail: one LSB of one initial estimate must show up.
 add_test(NAME pil.detects_difference
   COMMAND ${_pil_compare} ${_scenarios}/paper-straight.json --duration 2 --perturb-pil --firmware $<TARGET_FILE:wmm_qemu>)
