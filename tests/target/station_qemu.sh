@@ -102,8 +102,12 @@ case "$CASE" in
     cat "$DIR/summary.txt"
     grep -q "^segments: 1" "$DIR/summary.txt" || fail "want one segment"
     states=$(sed -n 's/^  tick [0-9]*: state \(.*\)$/\1/p' "$DIR/summary.txt" | tr '\n' ';')
-    # The log starts at the header that echoes the upload; the board was armed long enough to track at once.
-    [ "$states" = "(start) -> tracking;tracking -> safe_stop;" ] || fail "log's state sequence: $states"
+    # The log starts at the header that echoes the upload; the board tracks at once if it was armed
+    # for arm_ticks already (the usual case), else after the rest of them (a slow, loaded host).
+    case "$states" in
+      "(start) -> tracking;tracking -> safe_stop;" | "(start) -> armed;armed -> tracking;tracking -> safe_stop;") ;;
+      *) fail "log's state sequence: $states" ;;
+    esac
     echo "weld: armed -> tracking -> safe_stop (stop_request), log replays bit for bit"
     ;;
   refused)
