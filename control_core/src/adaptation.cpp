@@ -8,7 +8,7 @@ DerivedGains derive_gains(const Config& cfg, Saturation& sat) {
   using InvGamma = fx::Fixed<27, u::One>;  // ±16, 7.5e-9: 1/γi (validation: γi > 1/16)
   DerivedGains g;
   for (std::size_t i = 0; i < 3; ++i) {
-    const InvGamma inv = fx::reciprocal<InvGamma>(cfg.gamma[i], sat);
+    const InvGamma inv = fx::recip_round<InvGamma>(cfg.gamma[i], sat);
     g.link_step[i] = fx::narrow<LinkStepGain>(cfg.period * inv, sat);
   }
   g.a1_step = fx::narrow<WheelStepGain>(cfg.period * cfg.gamma_p[0], sat);

@@ -1,11 +1,15 @@
 // Wheel law `pe` (control-law.md section 4b): filter, normalised gradient step, projection, skip rule.
 #include "wmm/core/pe_identifier.hpp"
 
-#include "wide_sum.hpp"
+#include "tick_common.hpp"
 
 namespace wmm::core {
 
 using detail::up;
+// The full product of two raws (one SMULL/SMLAL), for the sums below: fx's operator* hides its operands
+// from GCC (against a full int64 multiply of a value just narrowed), at a register copy per reused
+// operand; none is needed here (checked on the M4 code: every such product is a 32×32 multiply).
+using fx::detail::mul_q31_full;
 
 namespace {
 
@@ -77,16 +81,18 @@ fx::Wide<30> shifted(fx::Wide<56> w, int shift, Saturation& sat) {
   return fx::Wide<30>::from_raw(static_cast<std::int64_t>(static_cast<std::uint64_t>(raw) << -shift));
 }
 
-// 1/x at Q30 for a mantissa x in [1, 2) (Q30), and 1/x at Q27 for x in (1/16, 16) (Q27), from
-// the reciprocal kernel alone (2^64/m, never above, at most 2 below): within 0.5 lsb plus at
-// most 2^-1 lsb, i.e. one lsb, where fx::reciprocal is correctly rounded but costs twice the
-// instructions. x outside its range saturates (counted), as fx::reciprocal would.
-Mantissa inverse_mantissa(Mantissa x) {
-  const std::uint64_t y = fx::detail::reciprocal_q64(static_cast<std::uint32_t>(x.raw()) << 1);  // 2^63/x
+// The pe update's reciprocals, from the kernel fx::detail::recip_q64 alone (2^64/m, never above,
+// at most 2 below), not correctly rounded as fx::recip_round (which costs twice the instructions):
+// recip_q30: 1/x at Q30 for a mantissa x in [1, 2) (Q30); result in (1/2, 1], error ≤ 1 lsb
+// (0.5 lsb of rounding plus at most 2^-1 lsb from the kernel).
+Mantissa recip_q30(Mantissa x) {
+  const std::uint64_t y = fx::detail::recip_q64(static_cast<std::uint32_t>(x.raw()) << 1);  // 2^63/x
   return Mantissa::from_raw(static_cast<std::int32_t>((y + 4u) >> 3));  // 2^60/x in (2^29, 2^30]
 }
+// recip_q27: 1/x at Q27 for x in (1/16, 16) (Q27); error ≤ 1 lsb as recip_q30. x ≤ 0 or below
+// 1/16 (1/x at or beyond the format) saturates (counted), as fx::recip_round would.
 template <class P>
-P inverse_q27(P x, Saturation& sat) {
+P recip_q27(P x, Saturation& sat) {
   static_assert(P::kFrac == 27);
   if (x.raw() <= 0) {
     sat.note();
@@ -99,7 +105,7 @@ P inverse_q27(P x, Saturation& sat) {
     sat.note();
     return P::max();
   }
-  const std::uint64_t y = fx::detail::reciprocal_q64(mag << z);
+  const std::uint64_t y = fx::detail::recip_q64(mag << z);
   const std::uint64_t q = (y + (std::uint64_t{1} << (e - 1))) >> e;
   if (q > static_cast<std::uint64_t>(INT32_MAX)) {
     sat.note();
@@ -108,28 +114,21 @@ P inverse_q27(P x, Saturation& sat) {
   return P::from_raw(static_cast<std::int32_t>(q));
 }
 
-// raw(a)·raw(b) as one SMULL/SMLAL: fx's operator* hides its operands from GCC (against a full int64
-// multiply of a value just narrowed), at a register copy per reused operand; none is needed here
-// (checked on the M4 code: every product below is a 32×32 multiply).
-template <class A, class B>
-std::int64_t raw_product(A a, B b) {
-  return std::int64_t{a.raw()} * b.raw();
-}
-
-// 1/x by one Newton step y ← y + y·δ, δ = 1 − x·y, from last tick's y (Q30): the error becomes δ²
-// plus the roundings (δ truncated to Q32: < 0.5 lsb; y·δ rounded: 0.5 lsb), within 1.5 lsb of Q30
-// for |δ| < 2^-16, and θ̂ (or m²'s mantissa) moves far less than that per tick. False (y unchanged)
-// otherwise, or when the result would leave the format: the caller then takes the full reciprocal.
+// recip_q30_newton: 1/x at Q30 by one Newton step y ← y + y·δ, δ = 1 − x·y, from last tick's y (Q30),
+// for x at Q18..Q31 (x·y at Q48..Q61): the error becomes δ² plus the roundings (δ truncated to Q32:
+// < 0.5 lsb; y·δ rounded: 0.5 lsb), within 1.5 lsb of Q30 for |δ| < 2^-16, and θ̂ (or m²'s mantissa)
+// moves far less than that per tick. False (y unchanged) for |δ| ≥ 2^-16, or when the result would
+// leave the format: the caller then takes recip_q30 or recip_q27.
 template <class X>
-bool refine_inverse(X x, fx::Fixed<30, u::One>& y) {
+bool recip_q30_newton(X x, fx::Fixed<30, u::One>& y) {
   constexpr int kF = X::kFrac + 30;  // x·y's format; δ·2^kF needs kF ≤ 61
   static_assert(kF >= 48 && kF <= 61);
-  const std::int64_t e = (std::int64_t{1} << kF) - raw_product(x, y);  // δ at Q(kF)
+  const std::int64_t e = (std::int64_t{1} << kF) - mul_q31_full(x, y);  // δ at Q(kF)
   const auto e_hi = static_cast<std::uint32_t>(static_cast<std::uint64_t>(e) >> 32);
   constexpr std::uint32_t kHalfRange = std::uint32_t{1} << (kF - 48);          // |δ| < 2^-16: |e_hi| < 2^(kF−48)
   if (e_hi + kHalfRange >= 2u * kHalfRange) return false;
   const auto e32 = static_cast<std::int32_t>(e >> (kF - 32));  // δ at Q32, |δ| ≤ 2^16 lsb
-  const std::int32_t c = fx::detail::mul_hi_round(y.raw(), e32);  // y·δ, Q30
+  const std::int32_t c = fx::detail::mul_q31_high_round(y.raw(), e32);  // y·δ, Q30
   std::int32_t out = 0;
   if (__builtin_add_overflow(y.raw(), c, &out)) return false;
   y = fx::Fixed<30, u::One>::from_raw(out);
@@ -149,7 +148,7 @@ PeRate filtered(PeRate a, PeRate b, FilterGain alpha, FilterGain one_minus_alpha
 PeRate filtered_by_difference(PeRate a, PeRate b, std::int32_t alpha2, FilterGain alpha, FilterGain one_minus_alpha) {
   std::int32_t d = 0;
   if (__builtin_sub_overflow(b.raw(), a.raw(), &d)) return filtered(a, b, alpha, one_minus_alpha);
-  return PeRate::from_raw(fx::detail::mul_hi_round_add(a.raw(), d, alpha2));  // between a and b: no overflow
+  return PeRate::from_raw(fx::detail::mla_q31_high_round(a.raw(), d, alpha2));  // between a and b: no overflow
 }
 
 // |x| ≤ 2^b exactly when magnitude(x) < 2^b: it is x for x ≥ 0 and −x − 1 (= ~x) below.
@@ -172,13 +171,6 @@ fx::Wide<F> plus_bounded(fx::Wide<F> a, fx::Wide<F> b) {
 template <class R, int F>
 R rounded_in_range(fx::Wide<F> w) {
   return R::from_raw(static_cast<std::int32_t>(fx::detail::round_off<F - R::kFrac>(w.raw())));
-}
-
-// x·y rounded to PeRate for |x| < 1 (|raw| < 2^28) and y at Q29 (θ̂, D̂): x·8 fits Q31 exactly and
-// the product is its Q28 high word (the same value as the narrow, which cannot saturate).
-template <class Y>
-PeRate small_times(PeRate x, Y y) {
-  return fx::mul_high<PeRate>(fx::Fixed<31, u::One>::from_raw(x.raw() * 8), y);
 }
 
 // −x at Q28: exact (x·4) for raw(x) in (−2^29, 2^29], where −x·4 fits an int32; otherwise narrow.
@@ -211,8 +203,8 @@ WMM_TICK_INLINE Regressor regressor_of(const Inputs& in, const Configuration& co
   Speed sv{};
   Rate sw{};
   if (((magnitude(platform.v_Pd) | magnitude(platform.omega_Pd)) >> 29) == 0) {
-    sv = fx::mul_high<Speed>(fx::Fixed<30, u::MetrePerSecond>::from_raw(platform.v_Pd.raw() * 4), inv_rho);
-    sw = fx::mul_high<Rate>(fx::Fixed<28, u::RadianPerSecond>::from_raw(platform.omega_Pd.raw() * 4), inv_kappa);
+    sv = fx::mul_high_round<Speed>(fx::Fixed<30, u::MetrePerSecond>::from_raw(platform.v_Pd.raw() * 4), inv_rho);
+    sw = fx::mul_high_round<Rate>(fx::Fixed<28, u::RadianPerSecond>::from_raw(platform.omega_Pd.raw() * 4), inv_kappa);
   } else {
     sv = fx::narrow<Speed>(platform.v_Pd * inv_rho, sat);
     sw = fx::narrow<Rate>(platform.omega_Pd * inv_kappa, sat);
@@ -223,7 +215,7 @@ WMM_TICK_INLINE Regressor regressor_of(const Inputs& in, const Configuration& co
   if (((magnitude(conf.x_hat) | magnitude(conf.y_hat)) >> 29) == 0) {
     // |x̂|, |ŷ| ≤ 2^29 lsb (1 m): |ŷ·c − x̂·s| ≤ 2^29·(2^31 + 32) and e1,2 at Q59 < 2^57, so the sum at Q59
     // stays below 2^61 − 2^29: no overflow, and its rounding to Q29 fits the int32 (no range check).
-    const auto p = [](Length a, Trig b) { return raw_product(a, b); };
+    const auto p = [](Length a, Trig b) { return mul_q31_full(a, b); };
     using Q59 = fx::Wide<59>;
     // e·2^26 as one multiply-accumulate rather than a 64-bit shift (the asm hides the constant from GCC).
     std::int32_t q26 = std::int32_t{1} << 26;
@@ -240,8 +232,8 @@ WMM_TICK_INLINE Regressor regressor_of(const Inputs& in, const Configuration& co
     // |sv| < 2 m/s and |sw| < 1 rad/s: sv·4 (Q30) and sw·32 (Q31) fit exactly, each entry a high word.
     const auto sv4 = fx::Fixed<30, u::MetrePerSecond>::from_raw(sv.raw() * 4);
     const auto sw32 = fx::Fixed<31, u::RadianPerSecond>::from_raw(sw.raw() * 32);
-    w[0] = {fx::mul_high<PeRate>(sv4, Trig::from_raw(-c.raw())), fx::mul_high<PeRate>(sw32, arm1)};  // |c| ≤ 2^30 + 16
-    w[1] = {fx::mul_high<PeRate>(sv4, s), fx::mul_high<PeRate>(sw32, arm2)};
+    w[0] = {fx::mul_high_round<PeRate>(sv4, Trig::from_raw(-c.raw())), fx::mul_high_round<PeRate>(sw32, arm1)};  // |c| ≤ 2^30 + 16
+    w[1] = {fx::mul_high_round<PeRate>(sv4, s), fx::mul_high_round<PeRate>(sw32, arm2)};
   } else {
     w[0] = {fx::narrow<PeRate>(-(sv * c), sat), fx::narrow<PeRate>(sw * arm1, sat)};
     w[1] = {fx::narrow<PeRate>(sv * s, sat), fx::narrow<PeRate>(sw * arm2, sat)};
@@ -261,13 +253,13 @@ void PeIdentifier::configure(const Config& cfg, Saturation& sat) {
   alpha_ = filter_gain(cfg.pe.lambda, cfg.period, sat);
   one_minus_alpha_ = fx::narrow<FilterGain>(fx::Wide<31>::from_raw(std::int64_t{1} << 31) - alpha_.wide(), sat);
   alpha2_ = alpha_.raw() < (std::int32_t{1} << 30) ? alpha_.raw() * 2 : 0;  // 2α at Q32 when it fits (α < 1/2)
-  step_gain_ = fx::narrow<StepGain>(cfg.period * fx::reciprocal<InvTime>(cfg.pe.tau, sat), sat);
-  inv_period_ = fx::reciprocal<InvPeriod>(cfg.period, sat);
+  step_gain_ = fx::narrow<StepGain>(cfg.period * fx::recip_round<InvTime>(cfg.pe.tau, sat), sat);
+  inv_period_ = fx::recip_round<InvPeriod>(cfg.period, sat);
   // T/τ·4 at Q33 (exact) when T/τ < 1/4, so that the step gain is one high-word product; else 0.
   step_gain_q33_ = decltype(step_gain_q33_)::from_raw(step_gain_.raw() < (std::int32_t{1} << 29) ? step_gain_.raw() * 4 : 0);
   v_n_squared_ = cfg.pe.v_n * cfg.pe.v_n;  // Q56, exact
-  lo_ = fx::reciprocal<PeParam>(cfg.pe.hi, sat);
-  hi_ = fx::reciprocal<PeParam>(cfg.pe.lo, sat);
+  lo_ = fx::recip_round<PeParam>(cfg.pe.hi, sat);
+  hi_ = fx::recip_round<PeParam>(cfg.pe.lo, sat);
   theta_below_2_ = hi_ < PeParam::from(2.0);  // θ̂ ∈ [1/hi, 1/lo] = [lo_, hi_] (reset: 1 < hi_)
   acc_lo_ = fx::Wide<55>::from_raw(lo_.wide().align<55>().raw() - (std::int64_t{1} << 25));  // rounds to lo_ − 1 lsb below
   acc_hi_ = fx::Wide<55>::from_raw(hi_.wide().align<55>().raw() + (std::int64_t{1} << 25));  // rounds to hi_ + 1 lsb from here
@@ -314,12 +306,12 @@ void PeIdentifier::reset() {
     // 2·2^61, row 3 below 2^58 + 2·2^61, all below 2^63: the same sums without overflow checks.
     const std::int64_t inv_t = inv_period_q24_.raw();  // SeamError·(1/T at Q24) is Q57
     const auto row = [&](std::int32_t d, Gain k, SeamError e, std::size_t i) {
-      return fx::Wide<57>::from_raw(std::int64_t{d} * inv_t + raw_product(k, e) + raw_product(w[i][0], rho) +
-                                    raw_product(w[i][1], kappa));
+      return fx::Wide<57>::from_raw(std::int64_t{d} * inv_t + mul_q31_full(k, e) + mul_q31_full(w[i][0], rho) +
+                                    mul_q31_full(w[i][1], kappa));
     };
     const fx::Wide<57> z3 = fx::Wide<57>::from_raw(std::int64_t{static_cast<std::int32_t>(d3 * 32)} * inv_t +
-                                                   raw_product(k3_q29_, prev_e3_) +
-                                                   raw_product(w[2][1], kappa));
+                                                   mul_q31_full(k3_q29_, prev_e3_) +
+                                                   mul_q31_full(w[2][1], kappa));
     return {fx::narrow<PeRate>(row(d1, k_[0], prev_e1_, 0), sat), fx::narrow<PeRate>(row(d2, k_[1], prev_e2_, 1), sat),
             fx::narrow<PeRate>(z3, sat)};
   }
@@ -338,14 +330,14 @@ void PeIdentifier::reset() {
 
 [[gnu::always_inline]] inline void PeIdentifier::set_estimates(PeParams before, Saturation& sat) {
   // A component that did not move keeps its 1/θ̂ and â (converged, or held by the projection: the
-  // usual case). Otherwise one Newton step from last tick's 1/θ̂ (refine_inverse), or, if that fails,
+  // usual case). Otherwise one Newton step from last tick's 1/θ̂ (recip_q30_newton), or, if that fails,
   // both from one reciprocal: 1/(ρ̂κ̂) times κ̂ and ρ̂. With θ̂ in [1/hi, 1/lo] and 1/4 < lo < 1 < hi < 4
   // (validation), ρ̂κ̂ < 16 and 1/(ρ̂κ̂) < 16: both fit Q27 (±16).
   bool new_rho = theta_.rho != before.rho, new_kappa = theta_.kappa != before.kappa;
-  if ((new_rho && !refine_inverse(theta_.rho, inv_rho_)) || (new_kappa && !refine_inverse(theta_.kappa, inv_kappa_))) {
+  if ((new_rho && !recip_q30_newton(theta_.rho, inv_rho_)) || (new_kappa && !recip_q30_newton(theta_.kappa, inv_kappa_))) {
     using Product = fx::Fixed<27, u::One>;  // ±16, 7.5e-9
     const Product p = fx::narrow<Product>(theta_.rho * theta_.kappa, sat);
-    const Product inv_p = inverse_q27(p, sat);
+    const Product inv_p = recip_q27(p, sat);
     inv_rho_ = fx::narrow<PeInvParam>(theta_.kappa * inv_p, sat);
     inv_kappa_ = fx::narrow<PeInvParam>(theta_.rho * inv_p, sat);
     new_rho = new_kappa = true;
@@ -385,18 +377,18 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
     const std::uint32_t w_bits =
         magnitude(w[0][0]) | magnitude(w[0][1]) | magnitude(w[1][0]) | magnitude(w[1][1]) | magnitude(w[2][1]);
     if (w_bits < (std::uint32_t{1} << 28)) {
-      // |W_f| < 1: each W_f·θ̂ is a high word (small_times); ε is z_f minus those, each subtraction
+      // |W_f| < 1: each W_f·θ̂ is a high word (fx::mul_round_in_range); ε is z_f minus those, each subtraction
       // saturating (counted): within 1 lsb of the whole sum rounded once.
       for (std::size_t i = 0; i < 2; ++i) {
-        const PeRate first = fx::sub(z_f_[i], small_times(w[i][0], theta_now.rho), sat);
-        eps[i] = fx::sub(first, small_times(w[i][1], theta_now.kappa), sat);
+        const PeRate first = fx::sub(z_f_[i], fx::mul_round_in_range<PeRate>(w[i][0], theta_now.rho), sat);
+        eps[i] = fx::sub(first, fx::mul_round_in_range<PeRate>(w[i][1], theta_now.kappa), sat);
       }
-      eps[2] = fx::sub(z_f_[2], small_times(w[2][1], theta_now.kappa), sat);
+      eps[2] = fx::sub(z_f_[2], fx::mul_round_in_range<PeRate>(w[2][1], theta_now.kappa), sat);
     } else if (theta_below_2_) {
       // Each W_f·θ̂ < 2^31·2^30 (θ̂ < 2), so −W_f·θ̂ (Q57) sums without overflow checks; z_f is whole at
       // Q28, so narrow(z_f − W_f·θ̂) = z_f + narrow(−W_f·θ̂), saturating where it would (the add), unless
       // W_f·θ̂ alone leaves ±8: then the one narrow of the whole (|z_f·2^29| < 2^60, |sum| < 2^60 + 2^62).
-      const auto p = [](PeRate a, PeParam b) { return raw_product(a, b); };
+      const auto p = [](PeRate a, PeParam b) { return mul_q31_full(a, b); };
       const auto minus = [&sat](PeRate zf, std::int64_t model) {
         Saturation beyond;
         const PeRate m = fx::narrow<PeRate>(fx::Wide<57>::from_raw(-model), beyond);
@@ -415,8 +407,8 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
     }
     PeRate ws21{};  // D̂·W_f(3, 2): row 3 of W_f·S^(1/2)
     if (((magnitude(w[2][1]) | magnitude(eps[2])) >> 28) == 0) {
-      ws21 = small_times(w[2][1], conf.D_hat);  // both below 1 (rad/s)
-      eps[2] = small_times(eps[2], conf.D_hat);
+      ws21 = fx::mul_round_in_range<PeRate>(w[2][1], conf.D_hat);  // both below 1 (rad/s)
+      eps[2] = fx::mul_round_in_range<PeRate>(eps[2], conf.D_hat);
     } else {
       ws21 = fx::narrow<PeRate>(conf.D_hat * w[2][1], sat);
       eps[2] = fx::narrow<PeRate>(conf.D_hat * eps[2], sat);
@@ -429,7 +421,7 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
     if (bounded) {
       // Every entry of W_f·S |raw| ≤ 2^29 and |ε| ≤ 2^31: m² ≤ 2^62 (v_n² < 64) + 5·2^58 and
       // |g_j| ≤ 3·2^60, both below 2^63, so the sums are formed without overflow checks (same values).
-      const auto p = [](PeRate a, PeRate b) { return raw_product(a, b); };
+      const auto p = [](PeRate a, PeRate b) { return mul_q31_full(a, b); };
       m2 = fx::Wide<56>::from_raw(v_n_squared_.raw() + p(w[0][0], w[0][0]) + p(w[0][1], w[0][1]) +
                                   p(w[1][0], w[1][0]) + p(w[1][1], w[1][1]) + p(ws21, ws21));
       g[0] = fx::Wide<56>::from_raw(p(w[0][0], eps[0]) + p(w[1][0], eps[1]));
@@ -448,11 +440,11 @@ PeIdentifier::Result PeIdentifier::update(const Inputs& in, const Configuration&
     // θ̂ ← θ̂_k + (T/τ)·g/m², with m² = mantissa·2^shift (raw) so that g/m² loses no precision.
     const Normalised n = normalise(m2);
     // m² is a sum of filtered terms: its mantissa, like θ̂, moves little per tick (same shift).
-    if (n.shift != mantissa_shift_ || !refine_inverse(n.mantissa, inv_mantissa_)) {
-      inv_mantissa_ = inverse_mantissa(n.mantissa);
+    if (n.shift != mantissa_shift_ || !recip_q30_newton(n.mantissa, inv_mantissa_)) {
+      inv_mantissa_ = recip_q30(n.mantissa);
       mantissa_shift_ = n.shift;
     }
-    const StepGain gain = step_gain_q33_.raw() != 0 ? fx::mul_high<StepGain>(step_gain_q33_, inv_mantissa_)
+    const StepGain gain = step_gain_q33_.raw() != 0 ? fx::mul_high_round<StepGain>(step_gain_q33_, inv_mantissa_)
                                                     : fx::narrow<StepGain>(step_gain_ * inv_mantissa_, sat);
     // g_j·2^-shift read at Q30 and then rounded to Q24, done as one shift by shift + 6 (one rounding).
     const int gshift = n.shift + 6;

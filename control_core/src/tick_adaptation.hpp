@@ -4,13 +4,13 @@
 // functions of laws.hpp wrap these for the tests); internal to control_core.
 #include <cstdint>
 
-#include "wmm/fixed/bounded.hpp"
-#include "wide_sum.hpp"
+#include "wmm/fixed/bounded_sum.hpp"
+#include "tick_common.hpp"
 #include "wmm/core/laws.hpp"
 
 namespace wmm::core::tick {
 
-using fx::exact;
+using fx::bounded;
 using fx::kAnyRaw;
 using fx::kTrigRaw;
 using detail::up;
@@ -30,7 +30,7 @@ inline constexpr std::uint64_t kSettledRaw = (fx::kAnyRaw + 1u) << (G - R::kFrac
 // acc + a·b for a settled accumulator: |acc| ≤ kSettledRaw and |a·b| ≤ 2^62 keep it in an int64.
 template <class R, int G, int Fa, class Ua, int Fb, class Ub>
 WMM_TICK_INLINE fx::Wide<G> integrate(fx::Wide<G> acc, fx::Fixed<Fa, Ua> a, fx::Fixed<Fb, Ub> b) {
-  return (fx::Exact<G, kSettledRaw<R, G>>::from_raw(acc.raw()) + exact<G>(a, b)).wide();
+  return (fx::BoundedSum<G, kSettledRaw<R, G>>::from_raw(acc.raw()) + bounded<G>(a, b)).wide();
 }
 
 // The rounded estimates of a law whose accumulators step() updates in place (no copies of them).
@@ -47,7 +47,7 @@ WMM_TICK_INLINE LinkStep link_adaptation(std::array<LinkAccumulator, 3>& acc, co
   const Rate o2 = fx::add(o1, theta_dot[1], sat);
   const std::array<Rate, 3> omega = {o1, o2, fx::add(o2, theta_dot[2], sat)};
   // e1·cos βi − e2·sin βi with β = (θ2+θ3, θ3, 0); Q63 holds |e|·|trig| sums below 1 m.
-  const auto et = [](SeamError e, Trig t) { return exact<63, kAnyRaw, kTrigRaw>(e, t); };
+  const auto et = [](SeamError e, Trig t) { return bounded<63, kAnyRaw, kTrigRaw>(e, t); };
   const std::array<SeamError, 3> seam = {
       fx::narrow<SeamError>((et(in.e1, trig.t23.cos) - et(in.e2, trig.t23.sin)).wide(), sat),
       fx::narrow<SeamError>((et(in.e1, trig.t3.cos) - et(in.e2, trig.t3.sin)).wide(), sat),
@@ -55,7 +55,7 @@ WMM_TICK_INLINE LinkStep link_adaptation(std::array<LinkAccumulator, 3>& acc, co
   };
   // Q59 (±16 m): LinkStepGain·SeamRate is Q59. Aggregates built whole (no zero-fill first).
   const auto step = [&](std::size_t i) {
-    const SeamRate drive = fx::mul_narrow<SeamRate>(seam[i], omega[i], sat);  // one high word below 1/64 m
+    const SeamRate drive = fx::mul_round<SeamRate>(seam[i], omega[i], sat);  // one high word below 1/64 m
     return integrate<Length>(acc[i], gains.link_step[i], drive);
   };
   acc = {step(0), step(1), step(2)};
@@ -78,11 +78,11 @@ WMM_TICK_INLINE WheelParams wheel_adaptation_paper(WheelAccumulator& acc, const 
                                                    const PlatformCommand& platform, const DerivedGains& gains,
                                                    Saturation& sat) {
   // â1 ← â1 + T·γP1·e4·v_Pd (WheelStepGain·SpeedProduct is Q50).
-  const SpeedProduct e4v = fx::mul_narrow<SpeedProduct>(conf.e4, platform.v_Pd, sat);  // one high word below 1/8 m
+  const SpeedProduct e4v = fx::mul_round<SpeedProduct>(conf.e4, platform.v_Pd, sat);  // one high word below 1/8 m
   acc.a1 = integrate<InvLength>(acc.a1, gains.a1_step, e4v);
   // â2 ← â2 + T·γP2·ω_Pd·(e6 − e4·D̂); the e6 − e4·D̂ mix is the paper's (control-law.md §4b, note on eq. 48).
-  const MixedError mix = fx::narrow<MixedError>((exact<58>(conf.e6) - exact<58>(conf.e4, conf.D_hat)).wide(), sat);
-  const MixedRate rate = fx::mul_narrow<MixedRate>(platform.omega_Pd, mix, sat);  // one high word below 8 rad/s
+  const MixedError mix = fx::narrow<MixedError>((bounded<58>(conf.e6) - bounded<58>(conf.e4, conf.D_hat)).wide(), sat);
+  const MixedRate rate = fx::mul_round<MixedRate>(platform.omega_Pd, mix, sat);  // one high word below 8 rad/s
   acc.a2 = integrate<Ratio>(acc.a2, gains.a2_step, rate);  // TurnStepGain·MixedRate is Q52
   return {settle<InvLength>(acc.a1, sat), settle<Ratio>(acc.a2, sat)};
 }

@@ -4,13 +4,13 @@
 // functions of laws.hpp wrap these for the tests); internal to control_core.
 #include <cstdint>
 
-#include "wmm/fixed/bounded.hpp"
-#include "wide_sum.hpp"
+#include "wmm/fixed/bounded_sum.hpp"
+#include "tick_common.hpp"
 #include "wmm/core/laws.hpp"
 
 namespace wmm::core::tick {
 
-using fx::exact;
+using fx::bounded;
 using fx::kAnyRaw;
 using fx::kTrigRaw;
 
@@ -19,12 +19,12 @@ using fx::kTrigRaw;
 WMM_TICK_INLINE TorchCommand torch_velocity(const Inputs& in, const SinCos& e3, const Config& cfg, Saturation& sat) {
   const Gain k1 = cfg.k14[0], k2 = cfg.k14[1], k3 = cfg.k14[2];
   TorchCommand t;
-  t.omega_E = fx::narrow<Rate>((exact<52>(in.omega_R) + exact<52>(k3, in.e3)).wide(), sat);
+  t.omega_E = fx::narrow<Rate>((bounded<52>(in.omega_R) + bounded<52>(k3, in.e3)).wide(), sat);
   // Q57 (±64 m/s): Gain·SeamError is Q57; Speed·Trig (Q58) and Rate·SeamError (Q59) are floored to it.
   t.u = fx::narrow<Speed>(
-      (exact<57, kAnyRaw, kTrigRaw>(in.v_R, e3.cos) + exact<57>(k1, in.e1) + exact<57>(t.omega_E, in.e2)).wide(), sat);
+      (bounded<57, kAnyRaw, kTrigRaw>(in.v_R, e3.cos) + bounded<57>(k1, in.e1) + bounded<57>(t.omega_E, in.e2)).wide(), sat);
   t.w = fx::narrow<Speed>(
-      (exact<57, kAnyRaw, kTrigRaw>(in.v_R, e3.sin) + exact<57>(k2, in.e2) - exact<57>(t.omega_E, in.e1)).wide(), sat);
+      (bounded<57, kAnyRaw, kTrigRaw>(in.v_R, e3.sin) + bounded<57>(k2, in.e2) - bounded<57>(t.omega_E, in.e1)).wide(), sat);
   return t;
 }
 
@@ -34,11 +34,11 @@ WMM_TICK_INLINE PlatformCommand platform_law(const TorchCommand& torch, const Co
   const CurvatureError k5e5 = fx::narrow<CurvatureError>(cfg.k5 * conf.e5, sat);
   // Q52 (±2048 rad/s): CurvatureError·Speed is Q52, AngleGain·Trig (Q54) is floored to it.
   p.omega_Pd = fx::narrow<Rate>(
-      (exact<52>(torch.omega_E) + exact<52>(k5e5, torch.u) + exact<52, kAnyRaw, kTrigRaw>(cfg.k6, trig.e6.sin)).wide(),
+      (bounded<52>(torch.omega_E) + bounded<52>(k5e5, torch.u) + bounded<52, kAnyRaw, kTrigRaw>(cfg.k6, trig.e6.sin)).wide(),
       sat);
   // Q53 (±1024 m/s): Gain·Length is Q53; Length·Rate (Q55) and Speed·Trig (Q58) are floored to it.
-  p.v_Pd = fx::narrow<Speed>((exact<53>(conf.D_hat, p.omega_Pd) + exact<53, kAnyRaw, kTrigRaw>(torch.u, trig.e6.cos) +
-                              exact<53>(cfg.k14[3], conf.e4))
+  p.v_Pd = fx::narrow<Speed>((bounded<53>(conf.D_hat, p.omega_Pd) + bounded<53, kAnyRaw, kTrigRaw>(torch.u, trig.e6.cos) +
+                              bounded<53>(cfg.k14[3], conf.e4))
                                  .wide(),
                              sat);
   return p;
@@ -50,21 +50,21 @@ WMM_TICK_INLINE ArmTarget arm_target(const TorchCommand& torch, const PlatformCo
   // at Q58 (|sum| < 2^63) and floored to it once: one 64-bit shift instead of two.
   const Trig c = trig.e6.cos, s = trig.e6.sin;
   ArmTarget a;
-  const auto tv = [](Trig t, Speed v) { return exact<58, kTrigRaw>(t, v); };
-  a.x_dot = fx::narrow<Speed>(((tv(c, torch.u) - tv(s, torch.w)).coarser<3>() - exact<55>(platform.v_Pd) +
-                               exact<55>(platform.omega_Pd, conf.y_hat))
+  const auto tv = [](Trig t, Speed v) { return bounded<58, kTrigRaw>(t, v); };
+  a.x_dot = fx::narrow<Speed>(((tv(c, torch.u) - tv(s, torch.w)).coarser<3>() - bounded<55>(platform.v_Pd) +
+                               bounded<55>(platform.omega_Pd, conf.y_hat))
                                   .wide(),
                               sat);
   a.y_dot = fx::narrow<Speed>(
-      ((tv(s, torch.u) + tv(c, torch.w)).coarser<3>() - exact<55>(platform.omega_Pd, conf.x_hat)).wide(), sat);
+      ((tv(s, torch.u) + tv(c, torch.w)).coarser<3>() - bounded<55>(platform.omega_Pd, conf.x_hat)).wide(), sat);
   a.phi_dot = fx::sub(torch.omega_E, platform.omega_Pd, sat);
   return a;
 }
 
 WMM_TICK_INLINE WheelCommand wheel_map(const PlatformCommand& platform, const Estimates& est, Saturation& sat) {
   // Q50 (±8192 rad/s): Ratio·Rate is Q50, InvLength·Speed (Q52) is floored to it.
-  const auto along = exact<50>(est.a1, platform.v_Pd);
-  const auto turn = exact<50>(est.a2, platform.omega_Pd);
+  const auto along = bounded<50>(est.a1, platform.v_Pd);
+  const auto turn = bounded<50>(est.a2, platform.omega_Pd);
   return {fx::narrow<WheelRate>((along + turn).wide(), sat), fx::narrow<WheelRate>((along - turn).wide(), sat)};
 }
 

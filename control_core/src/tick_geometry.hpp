@@ -4,13 +4,13 @@
 // functions of laws.hpp wrap these for the tests); internal to control_core.
 #include <cstdint>
 
-#include "wmm/fixed/bounded.hpp"
-#include "wide_sum.hpp"
+#include "wmm/fixed/bounded_sum.hpp"
+#include "tick_common.hpp"
 #include "wmm/core/laws.hpp"
 
 namespace wmm::core::tick {
 
-using fx::exact;
+using fx::bounded;
 using fx::kAnyRaw;
 using fx::kTrigRaw;
 using detail::negated;
@@ -46,7 +46,7 @@ WMM_TICK_INLINE JointTrig joint_trig(const std::array<Angle, 3>& theta) {
       static_cast<std::uint32_t>(e6) + (kPi - 1u) < 2u * kPi) {
     t.e6_angle = Angle::from_raw(e6);
   } else {
-    const auto sum = exact<28>(theta[0]) + exact<28>(theta[1]) + exact<28>(theta[2]) - exact<28>(kHalfPi);
+    const auto sum = bounded<28>(theta[0]) + bounded<28>(theta[1]) + bounded<28>(theta[2]) - bounded<28>(kHalfPi);
     t.e6_angle = fx::wrap_angle(sum.wide());
   }
   // e6 = θ1+θ2+θ3 − π/2 (mod 2π): sin e6 = −c123, cos e6 = s123.
@@ -57,10 +57,10 @@ WMM_TICK_INLINE JointTrig joint_trig(const std::array<Angle, 3>& theta) {
 
 WMM_TICK_INLINE Configuration configuration_error(const JointTrig& trig, const std::array<Length, 3>& L, Saturation& sat) {
   // Sums of Length·Trig products at Q59 (±16 m), exact, each rounded once.
-  const auto lt = [](Length l, Trig t) { return exact<59, kAnyRaw, kTrigRaw>(l, t); };
+  const auto lt = [](Length l, Trig t) { return bounded<59, kAnyRaw, kTrigRaw>(l, t); };
   const auto x = lt(L[0], trig.t1.cos) + lt(L[1], trig.t12.cos) + lt(L[2], trig.t123.cos);
   const auto y = lt(L[0], trig.t1.sin) + lt(L[1], trig.t12.sin) + lt(L[2], trig.t123.sin);
-  const auto d = lt(L[0], kSinQuarterPi) + lt(L[1], kSinQuarterPi) + exact<59>(L[2]);
+  const auto d = lt(L[0], kSinQuarterPi) + lt(L[1], kSinQuarterPi) + bounded<59>(L[2]);
   Configuration c;
   c.x_hat = fx::narrow<Length>(x.wide(), sat);
   c.y_hat = fx::narrow<Length>(y.wide(), sat);
@@ -86,13 +86,13 @@ WMM_TICK_INLINE JointRates joint_rates(const JointTrig& trig, const std::array<L
   // Numerators at Q55 (±256 m/s; Length·Rate is Q55, the Speed·Trig pair summed at Q58 and floored
   // to it once), denominators Length·Trig at Q59, exact; each quotient is formed at Rate's Q26 from
   // their normalised mantissas.
-  const Length l3s3 = fx::mul_narrow<Length>(L[2], trig.t3.sin, sat);  // one high word for L̂3 below 1 m
-  const Length l3s23 = fx::mul_narrow<Length>(L[2], trig.t23.sin, sat);
-  const auto st = [](Speed v, Trig c) { return exact<58, kAnyRaw, kTrigRaw>(v, c); };
-  const auto n1 = (st(t.x_dot, trig.t12.cos) + st(t.y_dot, trig.t12.sin)).coarser<3>() + exact<55>(l3s3, t.phi_dot);
-  const auto n2 = (st(t.x_dot, trig.t1.cos) + st(t.y_dot, trig.t1.sin)).coarser<3>() + exact<55>(l3s23, t.phi_dot);
-  const Rate r1 = fx::quotient_narrow<Rate>(n1.wide(), L[0] * s2, sat);             // θ̇1
-  const Rate r12 = fx::quotient_narrow<Rate>(n2.wide(), L[1] * negated(s2), sat);  // θ̇1 + θ̇2
+  const Length l3s3 = fx::mul_round<Length>(L[2], trig.t3.sin, sat);  // one high word for L̂3 below 1 m
+  const Length l3s23 = fx::mul_round<Length>(L[2], trig.t23.sin, sat);
+  const auto st = [](Speed v, Trig c) { return bounded<58, kAnyRaw, kTrigRaw>(v, c); };
+  const auto n1 = (st(t.x_dot, trig.t12.cos) + st(t.y_dot, trig.t12.sin)).coarser<3>() + bounded<55>(l3s3, t.phi_dot);
+  const auto n2 = (st(t.x_dot, trig.t1.cos) + st(t.y_dot, trig.t1.sin)).coarser<3>() + bounded<55>(l3s23, t.phi_dot);
+  const Rate r1 = fx::quotient_round<Rate>(n1.wide(), L[0] * s2, sat);             // θ̇1
+  const Rate r12 = fx::quotient_round<Rate>(n2.wide(), L[1] * negated(s2), sat);  // θ̇1 + θ̇2
   // θ̇2 and θ̇3 from the rounded θ̇1 and θ̇1 + θ̇2: the three rates sum to φ̇ exactly (Ĵ row 3).
   return {{r1, fx::sub(r12, r1, sat), fx::sub(t.phi_dot, r12, sat)}, guarded};
 }

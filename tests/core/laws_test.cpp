@@ -8,7 +8,7 @@
 
 #include "support.hpp"
 #include "wmm/core/laws.hpp"
-#include "wmm/fixed/bounded.hpp"
+#include "wmm/fixed/bounded_sum.hpp"
 
 namespace wmm::core::test {
 namespace {
@@ -29,7 +29,7 @@ struct LawsTest : ::testing::Test {
   Config cfg = paper_config();
 };
 
-// The tick's unchecked sums (wmm/fixed/bounded.hpp) assume |raw| ≤ fx::kTrigRaw for every sine and
+// The tick's unchecked sums (wmm/fixed/bounded_sum.hpp) assume |raw| ≤ fx::kTrigRaw for every sine and
 // cosine, including the angle sums built from them.
 TEST_F(LawsTest, JointTrigStaysWithinTheTrigBound) {
   std::int64_t worst = 0;

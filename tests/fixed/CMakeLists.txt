@@ -6,7 +6,7 @@ add_executable(fixed_tests
   atan2_test.cpp
   sqrt_reciprocal_test.cpp
   quotient_test.cpp
-  bounded_test.cpp
+  bounded_sum_test.cpp
   wrap_angle_test.cpp)
 target_link_libraries(fixed_tests PRIVATE wmm_core GTest::gtest_main)
 wmm_strict(fixed_tests)

@@ -150,23 +150,23 @@ TEST(WideArithmetic, OverflowSaturatesAndSticks) {
 TEST(Mul, RoundsAndSaturates) {
   Saturation sat;
   // 0.75·0.75 in Q2 = 0.5625 → 0.5 (2 in Q2); Q30 1.5·1.5 = 2.25 overflows Q30's ±2.
-  EXPECT_EQ((mul<Fixed<2>>(Fixed<2>::from(0.75), Fixed<2>::from(0.75), sat).raw()), 2);
-  EXPECT_EQ((mul<Fixed<30>>(Fixed<30>::from(1.5), Fixed<30>::from(1.5), sat).raw()), INT32_MAX);
+  EXPECT_EQ((mul_round<Fixed<2>>(Fixed<2>::from(0.75), Fixed<2>::from(0.75), sat).raw()), 2);
+  EXPECT_EQ((mul_round<Fixed<30>>(Fixed<30>::from(1.5), Fixed<30>::from(1.5), sat).raw()), INT32_MAX);
   EXPECT_EQ(sat.count(), 1u);
-  EXPECT_EQ((mul<Fixed<30>>(Fixed<30>::from(-1.5), Fixed<30>::from(1.5), sat).raw()), INT32_MIN);
+  EXPECT_EQ((mul_round<Fixed<30>>(Fixed<30>::from(-1.5), Fixed<30>::from(1.5), sat).raw()), INT32_MIN);
   EXPECT_EQ(sat.count(), 2u);
   Rng rng(11);
   for (int i = 0; i < 200'000; ++i) {
     const std::int32_t a = rng.i32_any_scale(), b = rng.i32_any_scale();
     Saturation s2;
-    const auto r = mul<Fixed<20>>(Fixed<24>::from_raw(a), Fixed<26>::from_raw(b), s2);
+    const auto r = mul_round<Fixed<20>>(Fixed<24>::from_raw(a), Fixed<26>::from_raw(b), s2);
     const Narrowed ref = narrow_reference(static_cast<i128>(a) * b, 30);
     ASSERT_EQ(r.raw(), ref.raw) << a << " * " << b;
     ASSERT_EQ(s2.count(), ref.saturated ? 1u : 0u);
   }
 }
 
-TEST(MulHigh, IsNarrowOfTheProductAndNeverSaturates) {
+TEST(MulHighRound, IsNarrowOfTheProductAndNeverSaturates) {
   // The int32 edges: (−2^31)² = 2^62 rounds to 2^30, and every other product's high word fits too.
   const std::int32_t edges[] = {0, 1, -1, 2, -2, INT32_MAX, INT32_MIN, INT32_MAX - 1, INT32_MIN + 1, 1 << 30, -(1 << 30)};
   Rng rng(12);
@@ -175,22 +175,22 @@ TEST(MulHigh, IsNarrowOfTheProductAndNeverSaturates) {
     const std::int32_t b = i < 121 ? edges[i / 11] : rng.i32_any_scale();
     const Narrowed ref = narrow_reference(static_cast<i128>(a) * b, 32);
     ASSERT_FALSE(ref.saturated) << a << " * " << b;
-    ASSERT_EQ((mul_high<Fixed<22>>(Fixed<24>::from_raw(a), Fixed<30>::from_raw(b)).raw()), ref.raw) << a << " * " << b;
+    ASSERT_EQ((mul_high_round<Fixed<22>>(Fixed<24>::from_raw(a), Fixed<30>::from_raw(b)).raw()), ref.raw) << a << " * " << b;
     Saturation sat;
-    ASSERT_EQ((mul_high<Fixed<22>>(Fixed<24>::from_raw(a), Fixed<30>::from_raw(b)).raw()),
+    ASSERT_EQ((mul_high_round<Fixed<22>>(Fixed<24>::from_raw(a), Fixed<30>::from_raw(b)).raw()),
               (narrow<Fixed<22>>(Fixed<24>::from_raw(a) * Fixed<30>::from_raw(b), sat).raw()));
     ASSERT_FALSE(sat.any());
     // The accumulating form adds the same rounded word, wrapping as uint32.
     const std::int32_t c = static_cast<std::int32_t>(rng.i32_any_scale());
     const auto wrapped = static_cast<std::int32_t>(static_cast<std::uint32_t>(c) + static_cast<std::uint32_t>(ref.raw));
-    ASSERT_EQ(detail::mul_hi_round_add(c, a, b), wrapped) << c << " + " << a << " * " << b;
+    ASSERT_EQ(detail::mla_q31_high_round(c, a, b), wrapped) << c << " + " << a << " * " << b;
   }
 }
 
-// mul_narrow<R>(a, b) against narrow<R>(a * b): value and count, with a on both sides of the
+// mul_round<R>(a, b) against narrow<R>(a * b): value and count, with a on both sides of the
 // pre-scaling bound 2^(31−k) (k = 32 − s) and at any scale, s = Fa + Fb − R's format.
 template <int R, int A, int B>
-void mul_narrow_suite() {
+void mul_round_suite() {
   constexpr int k = 32 - (A + B - R);
   const std::int32_t bound = std::int32_t{1} << (31 - k);
   const std::int32_t edges[] = {0, 1, -1, bound - 1, -bound, bound, -bound - 1, INT32_MAX, INT32_MIN};
@@ -201,17 +201,17 @@ void mul_narrow_suite() {
     Saturation s1, s2;
     const auto fa = Fixed<A>::from_raw(a);
     const auto fb = Fixed<B>::from_raw(b);
-    ASSERT_EQ((mul_narrow<Fixed<R>>(fa, fb, s1).raw()), (narrow<Fixed<R>>(fa * fb, s2).raw())) << a << " * " << b;
+    ASSERT_EQ((mul_round<Fixed<R>>(fa, fb, s1).raw()), (narrow<Fixed<R>>(fa * fb, s2).raw())) << a << " * " << b;
     ASSERT_EQ(s1.count(), s2.count()) << a << " * " << b;
   }
 }
 
-TEST(MulNarrow, IsNarrowOfTheProduct) {
-  mul_narrow_suite<29, 29, 30>();  // k = 2 (Length·Trig → Length)
-  mul_narrow_suite<31, 33, 26>();  // k = 4 (SeamError·Rate → SeamRate)
-  mul_narrow_suite<30, 29, 28>();  // k = 5
-  mul_narrow_suite<0, 31, 0>();    // k = 1
-  mul_narrow_suite<31, 31, 31>();  // k = 31
+TEST(MulRound, IsNarrowOfTheProduct) {
+  mul_round_suite<29, 29, 30>();  // k = 2 (Length·Trig → Length)
+  mul_round_suite<31, 33, 26>();  // k = 4 (SeamError·Rate → SeamRate)
+  mul_round_suite<30, 29, 28>();  // k = 5
+  mul_round_suite<0, 31, 0>();    // k = 1
+  mul_round_suite<31, 31, 31>();  // k = 31
 }
 
 // round(a·2^s / b), ties away from zero, saturating (div's documented rule).

@@ -67,11 +67,11 @@ TEST(Quotient, ZeroDivisorAndHugeQuotientsFlagOverflow) {
   EXPECT_EQ(narrow<Fixed<26>>(x, sat).raw(), 3 << 25);
 }
 
-// quotient_narrow<R> against narrow<R>(quotient<R's format>): value and count, for random operands,
+// quotient_round<R> against narrow<R>(quotient<R's format>): value and count, for random operands,
 // the edges of R (±2^31 lsb), zero and huge quotients, and operands that overflowed.
 void check_quotient_narrow(Wide<55> n, Wide<59> d) {
   Saturation s1, s2;
-  const auto fused = quotient_narrow<Fixed<26>>(n, d, s1);
+  const auto fused = quotient_round<Fixed<26>>(n, d, s1);
   const auto ref = narrow<Fixed<26>>(quotient<26>(n, d), s2);
   ASSERT_EQ(fused.raw(), ref.raw()) << n.raw() << " / " << d.raw() << " " << n.overflow() << d.overflow();
   ASSERT_EQ(s1.count(), s2.count()) << n.raw() << " / " << d.raw();

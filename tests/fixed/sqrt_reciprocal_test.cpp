@@ -128,7 +128,7 @@ i128 reciprocal_reference(std::int32_t a, int k) {
 template <int F, int G>
 void check_reciprocal(Errors& w, Worst& mismatch, std::int32_t raw) {
   Saturation sat;
-  const auto r = reciprocal<Fixed<G, unit::PerMetre>>(Fixed<F, unit::Metre>::from_raw(raw), sat);
+  const auto r = recip_round<Fixed<G, unit::PerMetre>>(Fixed<F, unit::Metre>::from_raw(raw), sat);
   if (raw == 0) {
     EXPECT_EQ(sat.count(), 1u);
     EXPECT_EQ(r.raw(), INT32_MAX);
@@ -186,7 +186,7 @@ TEST(Reciprocal, KernelBound) {
   std::uint64_t worst_below = 0;
   auto check = [&](std::uint32_t m) {
     const i128 exact = (static_cast<i128>(1) << 64) / m;  // floor
-    const i128 got = detail::reciprocal_q64(m);
+    const i128 got = detail::recip_q64(m);
     ASSERT_LE(got, exact) << "above 2^64/m at m = " << m;
     worst_below = std::max(worst_below, static_cast<std::uint64_t>(exact - got));
   };
@@ -196,7 +196,7 @@ TEST(Reciprocal, KernelBound) {
   }
   check(0xFFFFFFFFu);
   for (int i = 0; i < 1'000'000; ++i) check(static_cast<std::uint32_t>(rng.next()) | 0x80000000u);
-  std::printf("[ worst    ] reciprocal_q64 below floor(2^64/m) by %llu\n", static_cast<unsigned long long>(worst_below));
+  std::printf("[ worst    ] recip_q64 below floor(2^64/m) by %llu\n", static_cast<unsigned long long>(worst_below));
   EXPECT_LE(worst_below, 2u);
 }
 
@@ -206,11 +206,11 @@ TEST(Reciprocal, DISABLED_ExhaustiveKernelBound) {
   std::uint64_t worst_below = 0;
   for (std::uint64_t m = 0x80000000u; m <= 0xFFFFFFFFu; ++m) {
     const i128 exact = (static_cast<i128>(1) << 64) / static_cast<std::uint32_t>(m);
-    const i128 got = detail::reciprocal_q64(static_cast<std::uint32_t>(m));
+    const i128 got = detail::recip_q64(static_cast<std::uint32_t>(m));
     ASSERT_LE(got, exact) << "above 2^64/m at m = " << m;
     worst_below = std::max(worst_below, static_cast<std::uint64_t>(exact - got));
   }
-  std::printf("[ worst    ] reciprocal_q64, all 2^31 m: below floor(2^64/m) by %llu\n",
+  std::printf("[ worst    ] recip_q64, all 2^31 m: below floor(2^64/m) by %llu\n",
               static_cast<unsigned long long>(worst_below));
   EXPECT_LE(worst_below, 2u);
 }

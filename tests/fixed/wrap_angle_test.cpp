@@ -29,7 +29,7 @@ TEST(WrapAngle, Product128MatchesInt128) {
   Rng rng(0x128u);
   for (int i = 0; i < 300'000; ++i) {
     const std::uint64_t a = rng.next() >> (rng.next() % 64), b = (i == 0) ? UINT64_MAX : rng.next();
-    const auto p = detail::mul_64x64(i == 1 ? UINT64_MAX : a, b);
+    const auto p = detail::mul_u64_full(i == 1 ? UINT64_MAX : a, b);
     const u128 ref = static_cast<u128>(i == 1 ? UINT64_MAX : a) * b;
     ASSERT_EQ(p.hi, static_cast<std::uint64_t>(ref >> 64)) << a << " * " << b;
     ASSERT_EQ(p.lo, static_cast<std::uint64_t>(ref)) << a << " * " << b;

@@ -144,7 +144,7 @@ int main() {
     g_a[i] = (rng.next() & 1u) != 0u ? -mag : mag;
   }
   measure([&sat](std::int32_t a, std::int32_t) {
-    const auto r = reciprocal<Fixed<24, unit::PerMetre>>(Fixed<29, unit::Metre>::from_raw(a), sat);
+    const auto r = recip_round<Fixed<24, unit::PerMetre>>(Fixed<29, unit::Metre>::from_raw(a), sat);
     consume(r);
   });
   report("reciprocal (Q29 m -> Q24 1/m)");
@@ -170,7 +170,7 @@ int main() {
   });
   report("div (fixed.hpp, 64-bit division)");
   measure([&sat](std::int32_t a, std::int32_t b) {
-    const auto r = mul<Fixed<24>>(Fixed<29>::from_raw(a), Fixed<28>::from_raw(b), sat);
+    const auto r = mul_round<Fixed<24>>(Fixed<29>::from_raw(a), Fixed<28>::from_raw(b), sat);
     consume(r);
   });
   report("mul (fixed.hpp)");

@@ -112,7 +112,7 @@ int main() {
     Saturation sat;
     for (int i = 0; i < kPoints; ++i) {
       const std::int32_t x = (i % 2 == 0) ? rng.any_scale() : rng.i32();
-      d.add(x, reciprocal<Fixed<24, unit::PerMetre>>(Fixed<29, unit::Metre>::from_raw(x), sat).raw());
+      d.add(x, recip_round<Fixed<24, unit::PerMetre>>(Fixed<29, unit::Metre>::from_raw(x), sat).raw());
     }
     d.add(-1, sat.count());
   }
@@ -130,7 +130,7 @@ int main() {
       const std::int32_t a = rng.any_scale(), b = rng.any_scale();
       const auto fa = Fixed<24>::from_raw(a);
       const auto fb = Fixed<26>::from_raw(b);
-      d.add(a, mul<Fixed<20>>(fa, fb, sat).raw());
+      d.add(a, mul_round<Fixed<20>>(fa, fb, sat).raw());
       d.add(b, div<Fixed<24>>(fa, fb, sat).raw());
       d.add(a, narrow<Fixed<28>>(Wide<60>::from_raw(rng.i64_any_scale()), sat).raw());
       d.add(a, convert<Fixed<30>>(fa, sat).raw());
@@ -139,21 +139,21 @@ int main() {
     d.add(-1, sat.count());
   }
   {
-    Digest d(out, "mul_high");  // SMMULR / SMMLAR on the M4, C elsewhere
+    Digest d(out, "mul_high_round");  // SMMULR / SMMLAR on the M4, C elsewhere
     for (int i = 0; i < kPoints; ++i) {
       const std::int32_t a = i < 4 ? (i & 1 ? INT32_MIN : INT32_MAX) : rng.any_scale();
       const std::int32_t b = i < 4 ? (i & 2 ? INT32_MIN : INT32_MAX) : rng.any_scale(), c = rng.i32();
-      d.add(a, mul_high<Fixed<22>>(Fixed<24>::from_raw(a), Fixed<30>::from_raw(b)).raw());
-      d.add(b, detail::mul_hi_round_add(c, a, b));
+      d.add(a, mul_high_round<Fixed<22>>(Fixed<24>::from_raw(a), Fixed<30>::from_raw(b)).raw());
+      d.add(b, detail::mla_q31_high_round(c, a, b));
     }
   }
   {
-    Digest d(out, "mul_narrow");  // SMMULR below the pre-scaling bound on the M4, narrow elsewhere
+    Digest d(out, "mul_round");  // SMMULR below the pre-scaling bound on the M4, narrow elsewhere
     for (int i = 0; i < kPoints; ++i) {
       const std::int32_t a = rng.any_scale(), b = rng.any_scale();
       Saturation sat;
-      d.add(a, mul_narrow<Fixed<29>>(Fixed<29>::from_raw(a), Fixed<30>::from_raw(b), sat).raw());
-      d.add(b, mul_narrow<Fixed<31>>(Fixed<33>::from_raw(a), Fixed<26>::from_raw(b), sat).raw());
+      d.add(a, mul_round<Fixed<29>>(Fixed<29>::from_raw(a), Fixed<30>::from_raw(b), sat).raw());
+      d.add(b, mul_round<Fixed<31>>(Fixed<33>::from_raw(a), Fixed<26>::from_raw(b), sat).raw());
       d.add(a ^ b, static_cast<std::int32_t>(sat.count()));
     }
   }

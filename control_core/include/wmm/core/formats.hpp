@@ -10,14 +10,14 @@ namespace wmm::core {
 using Trig = fx::Fixed<30, u::One>;                   // ±2, 9.3e-10: sin, cos (the SinCos format)
 
 // Control-law products.
-using CurvatureError = fx::Fixed<24, u::PerMetre>;    // ±128 rad/m, 6e-8: k5·e5
+using CurvatureError = fx::Fixed<24, u::RadianPerMetre>;  // ±128 rad/m, 6e-8: k5·e5
 
 // Adaptation gains folded with the period at construction.
 using LinkStepGain = fx::Fixed<28, u::Second>;        // ±8 s, 3.7e-9: T/γi
-using SeamRate = fx::Fixed<31, u::One>;               // ±1 m·rad/s, 4.7e-10: Ωi·(e1·cos βi − e2·sin βi)
+using SeamRate = fx::Fixed<31, u::MetreRadianPerSecond>;  // ±1 m·rad/s, 4.7e-10: Ωi·(e1·cos βi − e2·sin βi)
 using WheelStepGain = fx::Fixed<20, u::Second>;       // ±2048 s, 9.5e-7: T·γP1 (46.4 in the paper)
 using TurnStepGain = fx::Fixed<28, u::Second>;        // ±8 s, 3.7e-9: T·γP2 (0.124 in the paper)
-using SpeedProduct = fx::Fixed<30, u::One>;           // ±2 m²/s, 9.3e-10: e4·v_Pd
+using SpeedProduct = fx::Fixed<30, u::SquareMetrePerSecond>;  // ±2 m²/s, 9.3e-10: e4·v_Pd
 using MixedError = fx::Fixed<28, u::One>;             // ±8, 3.7e-9: e6 − e4·D̂ (as printed)
 using MixedRate = fx::Fixed<24, u::One>;              // ±128, 6e-8: ω_Pd·(e6 − e4·D̂)
 

@@ -155,7 +155,12 @@ template <int F, class U>
 constexpr Wide<F> operator-(Wide<F> a, Fixed<F, U> b) {
   return a - b.wide();
 }
-// The product of two int32 always fits an int64, so this is exact.
+namespace detail {
+// a·b, the full 64-bit product of two raw words: exact for any int32 a, b (|a·b| ≤ 2^62).
+constexpr std::int64_t mul_q31_full(std::int32_t a, std::int32_t b) { return std::int64_t{a} * std::int64_t{b}; }
+}  // namespace detail
+
+// a·b in Wide<Fa + Fb>: exact for any operands (the full product of the raws, mul_q31_full).
 // The empty asm (no instruction) only hides where x and y came from: for an operand just made by
 // narrow() from an int64, GCC would otherwise multiply the whole int64 (three multiplies on a
 // 32-bit core) instead of one 32×32→64 SMULL. Same value either way.
@@ -163,15 +168,25 @@ template <int Fa, class Ua, int Fb, class Ub>
 constexpr Wide<Fa + Fb> operator*(Fixed<Fa, Ua> a, Fixed<Fb, Ub> b) {
   std::int32_t x = a.raw(), y = b.raw();
   if (!std::is_constant_evaluated()) __asm__("" : "+r"(x), "+r"(y));
-  return Wide<Fa + Fb>::from_raw(std::int64_t{x} * std::int64_t{y});
+  return Wide<Fa + Fb>::from_raw(detail::mul_q31_full(x, y));
 }
+
+namespace detail {
+// The same full product of two Fixed values' raws, as a raw int64 (no empty asm: for sums of
+// products whose operands need no hiding, it saves a register copy per reused operand).
+template <int Fa, class Ua, int Fb, class Ub>
+constexpr std::int64_t mul_q31_full(Fixed<Fa, Ua> a, Fixed<Fb, Ub> b) {
+  return std::int64_t{a.raw()} * b.raw();
+}
+}  // namespace detail
 
 // --- high-word products -----------------------------------------------------------------
 
 namespace detail {
-// round(a·b·2^-32), ties up: the rounded high word of the exact product. It always fits an int32
-// (|a·b| ≤ 2^62). One SMMULR where the core has the DSP extension (the M4), else SMULL and a carry.
-constexpr std::int32_t mul_hi_round(std::int32_t a, std::int32_t b) {
+// round(a·b·2^-32), ties towards +inf: the rounded high word of the full product, for any int32
+// a, b; always fits an int32 (|a·b| ≤ 2^62); error ≤ 0.5 lsb of the result. One SMMULR where the
+// core has the DSP extension (the M4), else SMULL and a carry.
+constexpr std::int32_t mul_q31_high_round(std::int32_t a, std::int32_t b) {
 #if defined(__ARM_FEATURE_DSP)
   if (!std::is_constant_evaluated()) {
     std::int32_t r = 0;
@@ -183,8 +198,9 @@ constexpr std::int32_t mul_hi_round(std::int32_t a, std::int32_t b) {
   const std::int64_t p = std::int64_t{a} * std::int64_t{b};
   return static_cast<std::int32_t>(static_cast<std::uint32_t>(p >> 32) + (static_cast<std::uint32_t>(p) >> 31));
 }
-// acc + round(a·b·2^-32), wrapping as int32 (callers rule overflow out). One SMMLAR on the M4.
-constexpr std::int32_t mul_hi_round_add(std::int32_t acc, std::int32_t a, std::int32_t b) {
+// acc + round(a·b·2^-32) (mul_q31_high_round, error ≤ 0.5 lsb), wrapping as int32: the caller
+// rules overflow out. One SMMLAR on the M4.
+constexpr std::int32_t mla_q31_high_round(std::int32_t acc, std::int32_t a, std::int32_t b) {
 #if defined(__ARM_FEATURE_DSP)
   if (!std::is_constant_evaluated()) {
     std::int32_t r = 0;
@@ -193,16 +209,28 @@ constexpr std::int32_t mul_hi_round_add(std::int32_t acc, std::int32_t a, std::i
   }
 #endif
   return static_cast<std::int32_t>(static_cast<std::uint32_t>(acc) +
-                                   static_cast<std::uint32_t>(mul_hi_round(a, b)));
+                                   static_cast<std::uint32_t>(mul_q31_high_round(a, b)));
 }
 }  // namespace detail
 
-// a·b rounded into R, whose format must be exactly Fa + Fb − 32 (the product's high word): the
-// same value as narrow<R>(a * b), which can never saturate here, in one instruction on the M4.
+// a·b rounded (to nearest, ties towards +inf; error ≤ 0.5 lsb) into R, whose format must be
+// exactly Fa + Fb − 32 (the product's high word): the same value as narrow<R>(a * b), for any
+// operands, and never out of range (no saturation path).
 template <class R, int Fa, class Ua, int Fb, class Ub>
-[[nodiscard]] constexpr R mul_high(Fixed<Fa, Ua> a, Fixed<Fb, Ub> b) {
-  static_assert(R::kFrac == Fa + Fb - 32, "mul_high: R's format must be the product's high word");
-  return R::from_raw(detail::mul_hi_round(a.raw(), b.raw()));
+[[nodiscard]] constexpr R mul_high_round(Fixed<Fa, Ua> a, Fixed<Fb, Ub> b) {
+  static_assert(R::kFrac == Fa + Fb - 32, "mul_high_round: R's format must be the product's high word");
+  return R::from_raw(detail::mul_q31_high_round(a.raw(), b.raw()));
+}
+
+// a·b rounded into R (ties towards +inf; error ≤ 0.5 lsb), for |a| < 2^(31−k), k = 32 − (Fa + Fb −
+// R's format) in [1, 31]: a·2^k is then exact and the result is the rounded high word of a·2^k·b
+// (mul_q31_high_round), inside R. The caller shows the bound on a; the same value as
+// narrow<R>(a * b) there, with no range test and no saturation path.
+template <class R, int Fa, class Ua, int Fb, class Ub>
+[[nodiscard]] constexpr R mul_round_in_range(Fixed<Fa, Ua> a, Fixed<Fb, Ub> b) {
+  constexpr int k = 32 - (Fa + Fb - R::kFrac);
+  static_assert(k >= 1 && k <= 31, "mul_round_in_range rounds off 1..31 fraction bits");
+  return mul_high_round<R>(Fixed<Fa + k, Ua>::from_raw(a.raw() * (std::int32_t{1} << k)), b);
 }
 
 // --- rounding and saturation -------------------------------------------------------------
@@ -285,23 +313,21 @@ template <class NewUnit, int F, class U>
   return Fixed<F, NewUnit>::from_raw(x.raw());
 }
 
+// a·b rounded into R (to nearest, ties towards +inf; error ≤ 0.5 lsb), any formats and operands;
+// a result outside R saturates (counted in sat): the value and count of narrow<R>(a * b). Where
+// k = 32 − (Fa + Fb − R's format) is in [1, 31] and |a| < 2^(31−k), a·2^k is exact and the
+// product's rounded high word is the result (as mul_round_in_range): SMMULR on the M4 after a
+// range test, instead of a 64-bit round, shift and range check. An ARM core without SMMULR (the
+// M3) gains nothing by it and takes narrow() directly, as do other formats.
 template <class R, int Fa, class Ua, int Fb, class Ub>
-[[nodiscard]] constexpr R mul(Fixed<Fa, Ua> a, Fixed<Fb, Ub> b, Saturation& sat) {
-  return narrow<R>(a * b, sat);
-}
-
-// narrow<R>(a * b, sat), the same value and count; when |a| < 2^(31−k), k = 32 − (Fa + Fb − R's
-// format), a·2^k is exact and the product's rounded high word is the result (cannot saturate):
-// SMMULR on the M4 after a range test, instead of a 64-bit round, shift and range check. An ARM core
-// without SMMULR (the M3) gains nothing by it and takes narrow() directly.
-template <class R, int Fa, class Ua, int Fb, class Ub>
-[[nodiscard]] constexpr R mul_narrow(Fixed<Fa, Ua> a, Fixed<Fb, Ub> b, Saturation& sat) {
-  constexpr int k = 32 - (Fa + Fb - R::kFrac);
-  static_assert(k >= 1 && k <= 31, "mul_narrow rounds off 1..31 fraction bits");
+[[nodiscard]] constexpr R mul_round(Fixed<Fa, Ua> a, Fixed<Fb, Ub> b, Saturation& sat) {
 #if !defined(__arm__) || defined(__ARM_FEATURE_DSP)
-  constexpr std::uint32_t half = std::uint32_t{1} << (31 - k);
-  const auto ua = static_cast<std::uint32_t>(a.raw());
-  if (ua + half < 2u * half) return R::from_raw(detail::mul_hi_round(static_cast<std::int32_t>(ua << k), b.raw()));
+  constexpr int k = 32 - (Fa + Fb - R::kFrac);
+  if constexpr (k >= 1 && k <= 31) {
+    constexpr std::uint32_t half = std::uint32_t{1} << (31 - k);
+    const auto ua = static_cast<std::uint32_t>(a.raw());
+    if (ua + half < 2u * half) return R::from_raw(detail::mul_q31_high_round(static_cast<std::int32_t>(ua << k), b.raw()));
+  }
 #endif
   return narrow<R>(a * b, sat);
 }

@@ -2,8 +2,8 @@
 // Elementary functions on Fixed: integer-only (tables + short polynomials, Newton-Raphson),
 // deterministic, bit-identical on x86-64 and Cortex-M. No 64-bit division anywhere.
 // Accuracy figures below are the worst errors measured by tests/fixed against <cmath> double
-// on the exact value of the quantised input; instruction counts are from the TIM2 benchmark
-// under QEMU (tests/target/fixed_bench.cpp). docs/numerics.md has the method and commands.
+// on the exact value of the quantised input. docs/numerics.md has the method and commands, and the
+// instruction counts of the TIM2 benchmark under QEMU (tests/target/fixed_bench.cpp).
 #include <cstdint>
 
 #include "wmm/fixed/fixed.hpp"
@@ -46,11 +46,12 @@ constexpr std::int64_t pi_raw(int f) {
   return (kPiQ59 + (std::int64_t{1} << (s - 1))) >> s;
 }
 
-// Full 128-bit product of two uint64 from 32-bit limbs (no __int128 on Cortex-M).
+// a·b, the full 128-bit product of two uint64 (any values, exact), from 32-bit limbs (no __int128
+// on Cortex-M).
 struct Product128 {
   std::uint64_t hi, lo;
 };
-constexpr Product128 mul_64x64(std::uint64_t a, std::uint64_t b) {
+constexpr Product128 mul_u64_full(std::uint64_t a, std::uint64_t b) {
   const auto a_lo = static_cast<std::uint32_t>(a), a_hi = static_cast<std::uint32_t>(a >> 32);
   const auto b_lo = static_cast<std::uint32_t>(b), b_hi = static_cast<std::uint32_t>(b >> 32);
   const std::uint64_t p0 = std::uint64_t{a_lo} * b_lo, p1 = std::uint64_t{a_lo} * b_hi;
@@ -59,8 +60,9 @@ constexpr Product128 mul_64x64(std::uint64_t a, std::uint64_t b) {
   return {p3 + (p1 >> 32) + (p2 >> 32) + (mid >> 32), (mid << 32) | static_cast<std::uint32_t>(p0)};
 }
 
-// High word of the exact product: one SMULL.
-constexpr std::int32_t mul_hi(std::int32_t a, std::int32_t b) {
+// floor(a·b·2^-32), the high word of the full product (truncated: error in (−1, 0] lsb), any int32
+// a, b. One SMULL.
+constexpr std::int32_t mul_q31_high(std::int32_t a, std::int32_t b) {
   return static_cast<std::int32_t>((std::int64_t{a} * std::int64_t{b}) >> 32);
 }
 inline constexpr std::int32_t kSixthTurnQ50 = 1724838;  // (2π)²/6·2^18: ρ² Q46 → (2π)²ρ²/6 Q32
@@ -73,9 +75,9 @@ inline SinCos sincos_knot(std::uint32_t k, std::uint32_t r_bits) {
   // ρ = d/(2π), the offset in turns, Q39: |ρ| <= 2^-10 (half a knot), so |d| <= π/512.
   const std::int32_t rho = static_cast<std::int32_t>(r_bits ^ 0x80000000u) >> 2;
   // 1 − cos d ≈ (2π)²ρ²/2 (d⁴/24 < 6e-11 dropped), sin d ≈ 2π(ρ − (2π)²ρ³/6) (d⁵/120 < 1e-13).
-  const std::int32_t v = mul_hi(rho, rho);                   // ρ², Q46, < 2^26
-  const std::int32_t w = mul_hi(v, kSixthTurnQ50);            // (2π)²ρ²/6, Q32
-  const std::int32_t u = rho - mul_hi(rho, w);               // Q39
+  const std::int32_t v = mul_q31_high(rho, rho);                   // ρ², Q46, < 2^26
+  const std::int32_t w = mul_q31_high(v, kSixthTurnQ50);            // (2π)²ρ²/6, Q32
+  const std::int32_t u = rho - mul_q31_high(rho, w);               // Q39
   const SinCosKnot* n = &kSinCosKnots[k & 511u];
   // The empty asms (no instruction) hide the pointer's origin and the results' (high words of
   // an int64): GCC would otherwise load the knot with a base + index load and single words,
@@ -98,9 +100,10 @@ inline SinCos sincos_turn(std::uint64_t turn) {
 }
 // atan2 of two raw values of one format, Q28 radians in (−π, π].
 std::int32_t atan2_q28(std::int32_t y, std::int32_t x);
-// ≈ 2^64/m for m in [2^31, 2^32); never above the exact quotient, at most 2 below.
+// ≈ 2^64/m for m in [2^31, 2^32), result in (2^32, 2^33]: never above the
+// exact quotient, at most 2 below (relative error below 2^-62).
 // (Inline, with quotient_raw below, so that the control tick's quotients need no calls.)
-inline std::uint64_t reciprocal_q64(std::uint32_t m) {
+inline std::uint64_t recip_q64(std::uint32_t m) {
   // With μ = m/2^32 in [1/2, 1): y0 ≈ 1/μ from the table (relative error < 2^-8.9), then
   // two Newton steps y ← y + y(1 - μy), each squaring the relative error and staying below 1/μ.
   const std::int64_t y0 = kRecipSeedQ15[(m >> 23) & 255u];                               // Q15
@@ -132,7 +135,7 @@ inline Top32 top32(std::uint64_t u) {
   return {lo << z, 32 + z};
 }
 // ≈ n·2^k / d (any int64 n, d; k in [0, 62]) from 32-bit mantissas of n and d and one
-// reciprocal_q64: relative error below 2^-29, then rounded to nearest (half away from zero).
+// recip_q64: relative error below 2^-29, then rounded to nearest (half away from zero).
 // As a magnitude and the sign of n·d (not negative for n = 0); d = 0, or a quotient of about 2^60
 // or more, sets `overflow` with magnitude INT64_MAX (sign of n for d = 0: + for 0/0).
 struct QuotientMagnitude {
@@ -147,7 +150,7 @@ inline QuotientMagnitude quotient_magnitude(std::int64_t n, std::int64_t d, int 
   const Top32 a = top32(n < 0 ? 0u - static_cast<std::uint64_t>(n) : static_cast<std::uint64_t>(n));
   const Top32 m = top32(d < 0 ? 0u - static_cast<std::uint64_t>(d) : static_cast<std::uint64_t>(d));
   // y ≈ 2^64/m in (2^32, 2^33], at most 2 below; v = y − 2^32 (2^32 itself lowered by one).
-  const std::uint64_t y = reciprocal_q64(m.m);
+  const std::uint64_t y = recip_q64(m.m);
   const auto v = static_cast<std::uint32_t>(y - (y >> 33) - (std::uint64_t{1} << 32));
   const std::uint64_t av = static_cast<std::uint64_t>(a.m) * static_cast<std::uint64_t>(v);
   const std::uint64_t r = a.m + (av >> 32);  // ≈ a·2^32/m, in [2^31, 2^33)
@@ -176,8 +179,9 @@ inline std::int64_t quotient_raw(std::int64_t n, std::int64_t d, int k, bool& ov
   return m.negative ? -static_cast<std::int64_t>(m.q) : static_cast<std::int64_t>(m.q);
 }
 
-// round(2^k / a) (ties away from zero), saturating into int32; k in [0, 62].
-std::int32_t reciprocal_raw(std::int32_t a, int k, Saturation& sat);
+// round(2^k / a) (ties away from zero; error ≤ 0.5 lsb) for any int32 a, k in [0, 62], saturating
+// into int32 (a = 0 or a result beyond it, counted): the kernel of recip_round.
+std::int32_t recip_round_raw(std::int32_t a, int k, Saturation& sat);
 // round(sqrt(n)) for any uint64.
 std::uint64_t isqrt_round(std::uint64_t n);
 // a wrapped into (−round(π·2^F), round(π·2^F)], a with F fraction bits.
@@ -189,7 +193,7 @@ template <int F>
 constexpr std::uint64_t turn_of_wide(std::int64_t raw) {
   static_assert(F >= 0 && F <= 62, "sincos supports 0..62 fraction bits");
   const std::uint64_t mag = raw < 0 ? 0u - static_cast<std::uint64_t>(raw) : static_cast<std::uint64_t>(raw);
-  const Product128 p = mul_64x64(mag, kInv2PiQ64);
+  const Product128 p = mul_u64_full(mag, kInv2PiQ64);
   std::uint64_t t = p.lo;
   if constexpr (F > 0) t = (p.lo >> F) | (p.hi << (64 - F));
   return raw < 0 ? 0u - t : t;
@@ -206,7 +210,7 @@ constexpr std::uint64_t turn_units(std::int32_t raw) {
   constexpr std::uint64_t kK = inv2pi_units(F);
   constexpr auto kLo = static_cast<std::int32_t>(static_cast<std::uint32_t>(kK));
   constexpr auto kHi = static_cast<std::int32_t>((kK - static_cast<std::uint64_t>(std::int64_t{kLo})) >> 32);
-  return static_cast<std::uint64_t>(std::int64_t{raw} * std::int64_t{kHi} + mul_hi(raw, kLo));
+  return static_cast<std::uint64_t>(std::int64_t{raw} * std::int64_t{kHi} + mul_q31_high(raw, kLo));
 }
 // sin and cos of raw·2^-F rad for an int32 raw, 9 <= F <= 32 (both overloads below).
 template <int F>
@@ -221,7 +225,6 @@ SinCos sincos_of_raw(std::int32_t raw) {
 // the angle addition in 32-bit products, Q30 results, inline (no call).
 // Measured worst error (tests/fixed, 2.5e6 points for Q28 incl. every knot ±1 lsb and the
 // half-way points): 5.75e-10 absolute for F = 16..32, 8.56e-10 for F = 0 (±2^31 rad).
-// M3/M4: 29 instructions per call (fixed bench), 25-28 inlined in the control tick.
 template <int F>
 [[nodiscard]] SinCos sincos(Fixed<F, unit::Radian> angle) {
   static_assert(F >= 0 && F <= 32, "sincos supports 0..32 fraction bits");
@@ -248,7 +251,6 @@ template <int F>
 // Angle of (x, y) in (−π, π] (raw in (−round(π·2^28), round(π·2^28)]); atan2(0, 0) = 0.
 // First octant by the reciprocal kernel, then a 257-knot atan table with a cubic Taylor step.
 // Measured worst error: 2.62e-9 rad (of which 1.86e-9 is the Q28 output rounding), 3e6 points.
-// M3/M4: 98..107 instructions per call.
 template <int F, class U>
 [[nodiscard]] Fixed<28, unit::Radian> atan2(Fixed<F, U> y, Fixed<F, U> x) {
   return Fixed<28, unit::Radian>::from_raw(detail::atan2_q28(y.raw(), x.raw()));
@@ -258,7 +260,6 @@ template <int F, class U>
 // 0.5 lsb, 5.0e-9 relative (results >= 1e8 lsb); a result above the format saturates (noted).
 // Negative input gives 0 and is noted. The unit stays U: the caller retags it (e.g. m² → m).
 // Table seed + Newton steps for 1/sqrt, one Newton step on the root, exact integer settle.
-// M3/M4: 105 instructions median (16 for 0, 119 max).
 template <int F, class U>
 [[nodiscard]] Fixed<F, U> sqrt(Fixed<F, U> x, Saturation& sat) {
   static_assert(F >= 0 && F <= 33, "sqrt supports 0..33 fraction bits");
@@ -278,12 +279,11 @@ template <int F, class U>
 // error 0.5 lsb, 5.0e-9 relative (results >= 1e8 lsb). Zero (→ max) or a result out of R's
 // range saturates and is noted. Normalised 256-entry seed + two Newton-Raphson steps in
 // 32x32→64 multiplies, then an exact remainder correction; no division instruction or call.
-// M3/M4: 90..92 instructions per call (about 21 when it saturates early).
 template <class R, int F, class U>
-[[nodiscard]] R reciprocal(Fixed<F, U> x, Saturation& sat) {
+[[nodiscard]] R recip_round(Fixed<F, U> x, Saturation& sat) {
   constexpr int k = F + R::kFrac;
-  static_assert(k <= 62, "reciprocal needs F + R::kFrac <= 62 (otherwise every result saturates)");
-  return R::from_raw(detail::reciprocal_raw(x.raw(), k, sat));
+  static_assert(k <= 62, "recip_round needs F + R::kFrac <= 62 (otherwise every result saturates)");
+  return R::from_raw(detail::recip_round_raw(x.raw(), k, sat));
 }
 
 // n/d with G fraction bits, as an exact-width intermediate (narrow() rounds it into a format and
@@ -304,9 +304,9 @@ template <int G, int Fn, int Fd>
 // narrow<R>(quotient<R's format>(n, d), sat): the same value and count, with the sign applied and
 // the range tested on the 32-bit magnitude (no 64-bit negation and compare).
 template <class R, int Fn, int Fd>
-[[nodiscard, gnu::always_inline]] inline R quotient_narrow(Wide<Fn> n, Wide<Fd> d, Saturation& sat) {
+[[nodiscard, gnu::always_inline]] inline R quotient_round(Wide<Fn> n, Wide<Fd> d, Saturation& sat) {
   constexpr int k = R::kFrac - Fn + Fd;
-  static_assert(k >= 0 && k <= 62, "quotient_narrow needs R's format - Fn + Fd in [0, 62]");
+  static_assert(k >= 0 && k <= 62, "quotient_round needs R's format - Fn + Fd in [0, 62]");
   const detail::QuotientMagnitude m = detail::quotient_magnitude(n.raw(), d.raw(), k);
   const std::uint64_t limit = m.negative ? std::uint64_t{1} << 31 : std::uint64_t{INT32_MAX};
   if (m.overflow || n.overflow() || d.overflow() || m.q > limit) {
@@ -318,9 +318,9 @@ template <class R, int Fn, int Fd>
 }
 
 // Angle wrapped to (−π, π] (raw in (−round(π·2^F), round(π·2^F)]), 0 <= F <= 29. Values
-// already in that range come back unchanged (12 instructions); others are reduced by an exact
+// already in that range come back unchanged; others are reduced by an exact
 // multiple of 2π (π to 2^-59) and rounded: measured worst error 1.86e-9 (0.5 lsb of Q28)
-// below 2^22 rad, 4.2e-9 for any int64 raw. M3/M4: 113..117 instructions when reducing.
+// below 2^22 rad, 4.2e-9 for any int64 raw.
 template <int F>
 [[nodiscard]] Fixed<F, unit::Radian> wrap_angle(Wide<F> a) {
   static_assert(F >= 0 && F <= 29, "wrap_angle needs π·2^F to fit an int32");

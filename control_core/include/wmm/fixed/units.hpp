@@ -11,5 +11,8 @@ struct PerMetre {};         // a1 = 1/r
 struct MetrePerSecond {};   // linear speeds
 struct RadianPerSecond {};  // joint, platform and wheel rates
 struct RadianPerSquareMetre {};  // k5
+struct RadianPerMetre {};   // k5·e5
+struct SquareMetrePerSecond {};  // e4·v_Pd
+struct MetreRadianPerSecond {};  // Ωi·e, the link law's seam drive
 
 }  // namespace wmm::fx::unit

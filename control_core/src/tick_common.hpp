@@ -1,6 +1,7 @@
 #pragma once
-// Exact promotion of a Wide to more fraction bits, so that products of different formats can be
-// summed before their one rounding.
+// What the tick's equation groups (tick_*.hpp, pe_identifier.cpp) share: WMM_TICK_INLINE, the exact
+// promotion up<G> of a Wide or Fixed to more fraction bits (so that products of different formats
+// can be summed before their one rounding), and the exact negation of symmetric values.
 #include "wmm/fixed/fixed.hpp"
 
 // The tick's equation groups (tick_*.hpp) are forced inline into Controller::step().

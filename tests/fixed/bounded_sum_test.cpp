@@ -1,4 +1,4 @@
-// fx::Exact (bounded.hpp): sums formed without run-time overflow checks equal the exact
+// fx::BoundedSum (bounded_sum.hpp): sums formed without run-time overflow checks equal the exact
 // (__int128) sums of the same aligned terms at the operands' extremes, and the bound its type
 // states for a sine or cosine holds for sincos's outputs.
 #include <gtest/gtest.h>
@@ -6,7 +6,7 @@
 #include <cstdint>
 
 #include "accuracy.hpp"
-#include "wmm/fixed/bounded.hpp"
+#include "wmm/fixed/bounded_sum.hpp"
 #include "wmm/fixed/math.hpp"
 
 namespace wmm::fx::test {
@@ -26,13 +26,13 @@ i128 aligned_product(std::int32_t a, std::int32_t b, int s) {
 }
 
 // The bounds the types carry, worked out by hand.
-static_assert(decltype(exact<58>(A{}, B{}))::kBound == (std::uint64_t{1} << 62));
-static_assert(decltype(exact<57>(A{}, B{}))::kBound == (std::uint64_t{1} << 61) + 1u);
-static_assert(decltype(exact<59, kAnyRaw, kTrigRaw>(A{}, B{}))::kBound == kTrigRaw << 32);
-static_assert(decltype(exact<52>(C{}))::kBound == std::uint64_t{1} << 59);
-static_assert(decltype(exact<57>(A{}, B{}) + exact<57>(C{}, D{}))::kBound == (std::uint64_t{1} << 62) + (std::uint64_t{1} << 61) + 1u);
+static_assert(decltype(bounded<58>(A{}, B{}))::kBound == (std::uint64_t{1} << 62));
+static_assert(decltype(bounded<57>(A{}, B{}))::kBound == (std::uint64_t{1} << 61) + 1u);
+static_assert(decltype(bounded<59, kAnyRaw, kTrigRaw>(A{}, B{}))::kBound == kTrigRaw << 32);
+static_assert(decltype(bounded<52>(C{}))::kBound == std::uint64_t{1} << 59);
+static_assert(decltype(bounded<57>(A{}, B{}) + bounded<57>(C{}, D{}))::kBound == (std::uint64_t{1} << 62) + (std::uint64_t{1} << 61) + 1u);
 
-TEST(Exact, SumsAtTheExtremesEqualTheExactSums) {
+TEST(BoundedSum, SumsAtTheExtremesEqualTheExactSums) {
   // u of the torch command: Speed·Trig (Q58 → 57), Gain·SeamError (Q57), Rate·SeamError (Q59 → 57).
   Rng rng(0xB0D);
   const std::int32_t extremes[] = {INT32_MIN, INT32_MIN + 1, -1, 0, 1, INT32_MAX - 1, INT32_MAX};
@@ -46,8 +46,8 @@ TEST(Exact, SumsAtTheExtremesEqualTheExactSums) {
     const std::int32_t v = pick(extremes, random), k = pick(extremes, random), e1 = pick(extremes, random),
                        w = pick(extremes, random), e2 = pick(extremes, random);
     const std::int32_t c = random ? static_cast<std::int32_t>(rng.i32() >> 1) : pick(trig_extremes, false);
-    const auto sum = exact<57, kAnyRaw, kTrigRaw>(A::from_raw(v), B::from_raw(c)) +
-                     exact<57>(C::from_raw(k), D::from_raw(e1)) - exact<57>(Fixed<26, unit::One>::from_raw(w), D::from_raw(e2));
+    const auto sum = bounded<57, kAnyRaw, kTrigRaw>(A::from_raw(v), B::from_raw(c)) +
+                     bounded<57>(C::from_raw(k), D::from_raw(e1)) - bounded<57>(Fixed<26, unit::One>::from_raw(w), D::from_raw(e2));
     const i128 want = aligned_product(v, c, -1) + aligned_product(k, e1, 0) - aligned_product(w, e2, -2);
     ASSERT_EQ(static_cast<i128>(sum.raw()), want) << v << " " << c << " " << k << " " << e1 << " " << w << " " << e2;
     // coarser() floors the whole sum.
@@ -57,9 +57,9 @@ TEST(Exact, SumsAtTheExtremesEqualTheExactSums) {
   EXPECT_EQ(checked, 200'000);
 }
 
-TEST(Exact, ValuesUpShiftExactly) {
+TEST(BoundedSum, ValuesUpShiftExactly) {
   for (const std::int32_t r : {INT32_MIN, -12345, 0, 777, INT32_MAX}) {
-    EXPECT_EQ(exact<52>(Fixed<26, unit::One>::from_raw(r)).raw(), static_cast<std::int64_t>(r) * (std::int64_t{1} << 26));
+    EXPECT_EQ(bounded<52>(Fixed<26, unit::One>::from_raw(r)).raw(), static_cast<std::int64_t>(r) * (std::int64_t{1} << 26));
   }
 }
 
@@ -80,7 +80,7 @@ TEST(SaturatingAddSub, EqualNarrowOfTheExactSum) {
   }
 }
 
-TEST(Exact, SinCosStaysWithinTheTrigBound) {
+TEST(BoundedSum, SinCosStaysWithinTheTrigBound) {
   Rng rng(0x7216);
   std::int64_t worst = 0;
   const auto check = [&worst](SinCos s) {
