@@ -69,7 +69,7 @@ TEST(Quotient, ZeroDivisorAndHugeQuotientsFlagOverflow) {
 
 // quotient_round<R> against narrow<R>(quotient<R's format>): value and count, for random operands,
 // the edges of R (±2^31 lsb), zero and huge quotients, and operands that overflowed.
-void check_quotient_narrow(Wide<55> n, Wide<59> d) {
+void check_quotient_round(Wide<55> n, Wide<59> d) {
   Saturation s1, s2;
   const auto fused = quotient_round<Fixed<26>>(n, d, s1);
   const auto ref = narrow<Fixed<26>>(quotient<26>(n, d), s2);
@@ -80,22 +80,22 @@ void check_quotient_narrow(Wide<55> n, Wide<59> d) {
 TEST(Quotient, NarrowedIsNarrowOfTheQuotient) {
   std::mt19937_64 rng(7);
   for (int i = 0; i < 400000; ++i) {
-    check_quotient_narrow(Wide<55>::from_raw(random_operand(rng)), Wide<59>::from_raw(random_operand(rng)));
+    check_quotient_round(Wide<55>::from_raw(random_operand(rng)), Wide<59>::from_raw(random_operand(rng)));
   }
   const std::int64_t one = std::int64_t{1} << 59;  // 1.0 at Q59: the quotient is n·2^-29 lsb of Q26
   for (const std::int64_t m : {std::int64_t{1} << 31, (std::int64_t{1} << 31) - 1, (std::int64_t{1} << 31) + 1}) {
     for (const std::int64_t sign : {1, -1}) {
       for (const std::int64_t dn : {std::int64_t{0}, std::int64_t{1} << 28, -(std::int64_t{1} << 28)}) {
-        check_quotient_narrow(Wide<55>::from_raw(sign * (m << 29) + dn), Wide<59>::from_raw(one));
-        check_quotient_narrow(Wide<55>::from_raw(sign * (m << 29) + dn), Wide<59>::from_raw(-one));
+        check_quotient_round(Wide<55>::from_raw(sign * (m << 29) + dn), Wide<59>::from_raw(one));
+        check_quotient_round(Wide<55>::from_raw(sign * (m << 29) + dn), Wide<59>::from_raw(-one));
       }
     }
   }
   for (const bool on : {false, true}) {
     for (const std::int64_t n : {std::int64_t{0}, std::int64_t{5}, std::int64_t{-5}, INT64_MAX, INT64_MIN + 1}) {
       for (const std::int64_t d : {std::int64_t{0}, std::int64_t{3}, std::int64_t{-3}, INT64_MAX, -INT64_MAX}) {
-        check_quotient_narrow(Wide<55>::from_raw(n, on), Wide<59>::from_raw(d));
-        check_quotient_narrow(Wide<55>::from_raw(n), Wide<59>::from_raw(d, on));
+        check_quotient_round(Wide<55>::from_raw(n, on), Wide<59>::from_raw(d));
+        check_quotient_round(Wide<55>::from_raw(n), Wide<59>::from_raw(d, on));
       }
     }
   }
