@@ -18,6 +18,7 @@ endif()
 message(STATUS "wmm: building for ${WMM_TARGET}")
 
 add_subdirectory(control_core)
+add_subdirectory(wire)  # the wire protocol, before hal and firmware that use it
 
 if(WMM_TARGET STREQUAL "host")
   find_package(GTest REQUIRED)

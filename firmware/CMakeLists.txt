@@ -2,7 +2,7 @@
 # runtime and the two images.
 add_library(wmm_fw STATIC src/supervisor.cpp)
 target_include_directories(wmm_fw PUBLIC include)
-target_link_libraries(wmm_fw PUBLIC wmm_hal wmm_core)
+target_link_libraries(wmm_fw PUBLIC wmm_hal wmm_wire wmm_core)
 wmm_strict(wmm_fw)
 
 if(WMM_TARGET STREQUAL "host")
@@ -50,7 +50,7 @@ function(wmm_firmware_image name)
     set(img_ID_NAME ${name})
   endif()
   add_executable(${name} ${img_UNPARSED_ARGUMENTS})
-  target_link_libraries(${name} PRIVATE wmm_fw)
+  target_link_libraries(${name} PRIVATE wmm_fw wmm_wire)
   target_compile_definitions(${name} PRIVATE "WMM_IMAGE_NAME=\"${img_ID_NAME}\"")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
   add_dependencies(${name} wmm_build_rev)

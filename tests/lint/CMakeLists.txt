@@ -1,5 +1,5 @@
-# Static analysis (clang-tidy, cppcheck) of control_core, hal and firmware; tools/lint runs it.
-# Host build: control_core, firmware/src and the hal and firmware headers, through headers.cpp,
+# Static analysis (clang-tidy, cppcheck) of control_core, wire, hal and firmware; tools/lint runs it.
+# Host build: control_core, firmware/src and the wire, hal and firmware headers, through headers.cpp,
 # compiled here (never linked) so that it is in compile_commands.json with the flags of the code
 # that uses them. The m4 build: the sources only it compiles (firmware/rt, the board and QEMU
 # images' main.cpp), from its own compile_commands.json, so that CI lints them whenever it builds m4.
@@ -30,7 +30,7 @@ if(NOT WMM_TARGET STREQUAL "host")
 endif()
 
 add_library(wmm_lint_headers OBJECT headers.cpp)
-target_link_libraries(wmm_lint_headers PRIVATE wmm_fw)
+target_link_libraries(wmm_lint_headers PRIVATE wmm_fw wmm_wire)
 wmm_strict(wmm_lint_headers)
 
 # WMM_LINT=OFF skips the tests (the host-san preset: the same sources, linted once in host).

@@ -2,7 +2,7 @@
 set(sim_tests test_scenario.cpp test_seam.cpp test_plant.cpp test_double_controller.cpp test_runner.cpp
   test_models.cpp test_sweep.cpp test_robot.cpp test_fixed_vs_double.cpp)
 add_executable(sim_tests ${sim_tests})
-target_link_libraries(sim_tests PRIVATE wmm_sim GTest::gtest_main wmm_warnings)
+target_link_libraries(sim_tests PRIVATE wmm_sim wmm_wire GTest::gtest_main wmm_warnings)
 target_compile_definitions(sim_tests PRIVATE
   WMM_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/scenarios"
   WMM_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
