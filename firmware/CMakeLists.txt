@@ -1,8 +1,14 @@
 # Firmware: portable application logic (built for host tests too) and, on ARM, the start-up
 # runtime and the two images.
+# The inner wheel-speed PI (wheel_loop/, header-only): the board's wheel loop and the simulator's
+# wheel models (wmm_sim) run the same header.
+add_library(wmm_wheel_loop INTERFACE)
+target_include_directories(wmm_wheel_loop INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/wheel_loop/include)
+target_link_libraries(wmm_wheel_loop INTERFACE wmm_hal)
+
 add_library(wmm_fw STATIC src/supervisor.cpp)
 target_include_directories(wmm_fw PUBLIC include)
-target_link_libraries(wmm_fw PUBLIC wmm_hal wmm_wire wmm_core)
+target_link_libraries(wmm_fw PUBLIC wmm_wheel_loop wmm_hal wmm_wire wmm_core)
 wmm_strict(wmm_fw)
 
 if(WMM_TARGET STREQUAL "host")

@@ -9,8 +9,10 @@ add_library(wmm_sim STATIC
   src/backends.cpp src/cli_hooks.cpp src/core_config.cpp src/models.cpp src/progress.cpp src/sweep.cpp
   src/sweep_cli.cpp src/sweep_merge.cpp src/json_check.cpp src/robot.cpp src/fixed_backend.cpp src/input_record.cpp)
 target_include_directories(wmm_sim PUBLIC include)
-# wmm_fw: the firmware's inner wheel PI (header code) drives the wheel motor model.
-target_link_libraries(wmm_sim PUBLIC wmm_core wmm_wire wmm_fw Eigen3::Eigen nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
+# wmm_wheel_loop: the firmware's inner wheel PI drives the wheel motor model. wmm_fw: the board
+# scheduler's period and the watchdog timeout a robot file is checked against (robot.cpp) and the
+# supervisor's state names in the run summary (runner.cpp).
+target_link_libraries(wmm_sim PUBLIC wmm_core wmm_wire wmm_wheel_loop wmm_fw Eigen3::Eigen nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
 target_link_libraries(wmm_sim PRIVATE wmm_warnings)
 
 add_executable(wmm-sim src/main.cpp)

@@ -4,7 +4,7 @@ set(WMM_PIL_FIRMWARE "${CMAKE_SOURCE_DIR}/build/m4/firmware/wmm_qemu.elf" CACHE 
 
 add_library(wmm_pil STATIC src/session.cpp src/backend.cpp src/sitl_backend.cpp src/fault_events.cpp)
 target_include_directories(wmm_pil PUBLIC include)
-target_link_libraries(wmm_pil PUBLIC wmm_sim wmm_wire)
+target_link_libraries(wmm_pil PUBLIC wmm_sim wmm_wire wmm_fw)  # wmm_fw: the SITL backend runs the firmware
 target_compile_definitions(wmm_pil PRIVATE PIL_DEFAULT_FIRMWARE="${WMM_PIL_FIRMWARE}")
 target_link_libraries(wmm_pil PRIVATE wmm_warnings)
 

@@ -1,7 +1,8 @@
 // Lint-only TU (never linked): the wire, hal and firmware headers are header-only templates used by
 // the images (ARM) and by the tests (not linted), so clang-tidy and cppcheck see them here,
 // instantiated with the backends the board and QEMU images use. tools/lint fails if a header
-// under wire/include, hal/include or firmware/include is missing from this list.
+// under wire/include, hal/include, firmware/include or firmware/wheel_loop/include is missing
+// from this list.
 #include "wmm/fw/board_limits.hpp"
 #include "wmm/fw/build_id.hpp"
 #include "wmm/fw/control_app.hpp"
