@@ -76,6 +76,7 @@ class StubSeam {
   wire::DecodeErrors errors_{};
   wire::SequenceCheck seq_{};
 };
+static_assert(hal::SeamSensor<StubSeam>);
 
 class StubJoints {
  public:
@@ -90,6 +91,7 @@ class StubJoints {
   std::array<core::Angle, 3> theta_{core::Angle::from(2.356194490192345), core::Angle::from(-1.5707963267948966),
                                     core::Angle::from(0.7853981633974483)};
 };
+static_assert(hal::JointServos<StubJoints>);
 
 // The simulated wheels both stubs act on (one board, one pair of wheels).
 struct StubWheelModel {
@@ -111,6 +113,7 @@ class StubPwm {
   void brake(std::size_t wheel) { g_stub_wheels.speed[wheel] = 0.0f; }
   void coast(std::size_t wheel) { g_stub_wheels.speed[wheel] = 0.0f; }
 };
+static_assert(hal::WheelPwm<StubPwm>);
 
 class StubEncoders {
  public:
@@ -126,10 +129,6 @@ class StubEncoders {
     return out;
   }
 };
-
-static_assert(hal::SeamSensor<StubSeam>);
-static_assert(hal::JointServos<StubJoints>);
-static_assert(hal::WheelPwm<StubPwm>);
 static_assert(hal::WheelEncoders<StubEncoders>);
 
 }  // namespace wmm::board

@@ -59,6 +59,7 @@ class SleepingUsart {
   static constexpr std::uint32_t kQemuSysclkHz = 168'000'000u;  // netduinoplus2 SYSCLK (SysTick core clock)
   st::Usart<>& u_;
 };
+static_assert(hal::SerialLink<SleepingUsart>);
 
 // "wmm semihost IN OUT": splits the command line in place; true if it asks for semihosting.
 bool semihost_paths(char* line, const char*& in, const char*& out) {

@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "semihosting.hpp"
+#include "wmm/hal/roles.hpp"
 
 namespace wmm::fw {
 
@@ -35,5 +36,6 @@ class SemihostSerial {
   std::array<std::uint8_t, 128> buf_{};
   std::size_t pos_ = 0, len_ = 0;
 };
+static_assert(hal::SerialLink<SemihostSerial>);
 
 }  // namespace wmm::fw

@@ -20,6 +20,7 @@ struct FakeSeam {
                     core::Speed::from(0.0075), core::Rate::from(0.0), true};
   hal::SeamSample read() const { return s; }
 };
+static_assert(hal::SeamSensor<FakeSeam>);
 struct FakeJoints {
   hal::JointReading r{{core::Angle::from(2.356), core::Angle::from(-1.5708), core::Angle::from(0.785)}, true};
   std::vector<std::array<core::Angle, 3>> targets;
@@ -30,6 +31,7 @@ struct FakeJoints {
     rates.push_back(v);
   }
 };
+static_assert(hal::JointServos<FakeJoints>);
 struct FakeWheels {
   bool valid = true;
   int brakes = 0;
@@ -38,18 +40,18 @@ struct FakeWheels {
   void brake() { ++brakes; }
   [[nodiscard]] bool feedback_valid() const { return valid; }
 };
+static_assert(hal::WheelDrive<FakeWheels>);
 struct FakeTorch {
   std::vector<bool> history;
   void set(bool on) { history.push_back(on); }
 };
+static_assert(hal::TorchOutput<FakeTorch>);
 struct FakeHal {
   FakeSeam seam;
   FakeJoints joints;
   FakeWheels wheels;
   FakeTorch torch;
 };
-static_assert(hal::SeamSensor<FakeSeam> && hal::JointServos<FakeJoints> && hal::WheelDrive<FakeWheels> &&
-              hal::TorchOutput<FakeTorch>);
 
 // Scripted controller: fixed outputs and flags, records its inputs.
 struct ScriptedController {

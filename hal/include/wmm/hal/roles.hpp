@@ -86,6 +86,14 @@ concept SerialLink = requires(T t, const std::uint8_t* p, std::size_t n, std::ui
   { t.read(b) } -> std::same_as<bool>;
 };
 
+// The least a SerialLink offers (declared only): templates over a SerialLink assert their own
+// role on it.
+struct SerialLinkArchetype {
+  void write(const std::uint8_t* p, std::size_t n);
+  bool read(std::uint8_t& b);
+};
+static_assert(SerialLink<SerialLinkArchetype>);
+
 template <class T>
 concept Watchdog = requires(T t, std::uint32_t ms) {
   t.start(ms);

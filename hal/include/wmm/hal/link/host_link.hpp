@@ -110,6 +110,7 @@ struct FrameSeam {
             core::Speed::from_raw(f->v_R), core::Rate::from_raw(f->omega_R), (f->valid & wire::kValidSeam) != 0u};
   }
 };
+static_assert(SeamSensor<FrameSeam>);
 struct FrameJoints {
   const wire::SensorFrame* f;
   JointReading read() const {
@@ -118,16 +119,19 @@ struct FrameJoints {
   }
   void set_targets(const std::array<core::Angle, 3>&, const std::array<core::Rate, 3>&) {}
 };
+static_assert(JointServos<FrameJoints>);
 struct FrameWheels {
   const wire::SensorFrame* f;
   void set_speeds(const std::array<core::WheelRate, 2>&) {}
   void brake() {}
   [[nodiscard]] bool feedback_valid() const { return (f->valid & wire::kValidEncoders) != 0u; }
 };
+static_assert(WheelDrive<FrameWheels>);
 struct FrameTorch {
   bool on = false;
   void set(bool v) { on = v; }
 };
+static_assert(TorchOutput<FrameTorch>);
 
 struct FrameHal {
   FrameSeam seam;

@@ -39,5 +39,6 @@ class LinkSeamSensor {
   wire::SequenceCheck seq_;
   wire::SensorFrame frame_{};
 };
+static_assert(SeamSensor<LinkSeamSensor<SerialLinkArchetype>>);
 
 }  // namespace wmm::hal

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 
+#include "wmm/hal/roles.hpp"
 #include "wmm/hal/stm32/regs.hpp"
 #include "wmm/hal/stm32/timer_bits.hpp"
 
@@ -51,5 +52,6 @@ class QuadratureEncoders {
   std::array<std::uint16_t, 2> last_{};
   std::array<std::int32_t, 2> extended_{};
 };
+static_assert(hal::WheelEncoders<QuadratureEncoders<>>);
 
 }  // namespace wmm::hal::stm32

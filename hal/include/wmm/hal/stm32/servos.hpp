@@ -100,5 +100,6 @@ class PwmServos {
   JointReading last_{};
   std::uint32_t stale_ = 0;
 };
+static_assert(hal::JointServos<PwmServos<>>);
 
 }  // namespace wmm::hal::stm32

@@ -3,6 +3,7 @@
 // which does not model the DWT).
 #include <cstdint>
 
+#include "wmm/hal/roles.hpp"
 #include "wmm/hal/stm32/regs.hpp"
 #include "wmm/hal/stm32/timer_bits.hpp"
 
@@ -32,6 +33,7 @@ class SysTickTimer {
   std::uint32_t core_hz_;
   volatile std::uint32_t pending_ = 0;
 };
+static_assert(hal::TickTimer<SysTickTimer<>>);
 
 // Independent watchdog on the 32 kHz LSI: prescaler /32 gives 1 ms per count, up to 4095 ms.
 template <class Bus = Mmio>
@@ -52,6 +54,7 @@ class IndependentWatchdog {
  private:
   IwdgRegs& r_;
 };
+static_assert(hal::Watchdog<IndependentWatchdog<>>);
 
 // DWT cycle counter (core clock).
 template <class Bus = Mmio>
@@ -69,6 +72,7 @@ class DwtCycleCounter {
   DwtRegs& dwt_;
   Reg& demcr_;
 };
+static_assert(hal::CycleCounter<DwtCycleCounter<>>);
 
 // A 32-bit general-purpose timer (TIM2/TIM5) free-running at its input clock.
 template <class Bus = Mmio>
@@ -87,6 +91,7 @@ class TimerCycleCounter {
  private:
   TimRegs& t_;
 };
+static_assert(hal::CycleCounter<TimerCycleCounter<>>);
 
 // One GPIO output pin (BSRR writes are atomic: no read-modify-write of ODR).
 template <class Bus = Mmio>
@@ -104,5 +109,6 @@ class GpioOutput {
   GpioRegs& g_;
   std::uint32_t pin_;
 };
+static_assert(hal::TorchOutput<GpioOutput<>>);
 
 }  // namespace wmm::hal::stm32

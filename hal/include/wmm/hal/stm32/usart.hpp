@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "wmm/hal/roles.hpp"
 #include "wmm/hal/stm32/regs.hpp"
 
 namespace wmm::hal::stm32 {
@@ -52,5 +53,6 @@ class Usart {
   UsartRegs& r_;
   std::uint32_t overruns_ = 0;
 };
+static_assert(hal::SerialLink<Usart<>>);
 
 }  // namespace wmm::hal::stm32

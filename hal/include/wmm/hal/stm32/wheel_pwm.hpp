@@ -62,5 +62,6 @@ class HBridgePwm {
   TimRegs& t_;
   std::uint32_t top_;
 };
+static_assert(hal::WheelPwm<HBridgePwm<>>);
 
 }  // namespace wmm::hal::stm32
