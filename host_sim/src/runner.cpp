@@ -32,18 +32,8 @@ const std::array<const char*, 36>& trace_columns() {
 }
 
 std::string flag_name(unsigned bit) {
-  using namespace wmm::core;
-  switch (bit < 32 ? 1u << bit : 0u) {
-    case kFlagSaturated: return "saturated";
-    case kFlagSingularityGuard: return "singularity_guard";
-    case kFlagLinkProjected: return "link_projected";
-    case kFlagWheelProjected: return "wheel_projected";
-    case kFlagJointRateLimited: return "joint_rate_limited";
-    case kFlagWheelRateLimited: return "wheel_rate_limited";
-    case kFlagPeSkipped: return "pe_skipped";
-    case kFlagConfigInvalid: return "config_invalid";
-    default: return "bit" + std::to_string(bit);
-  }
+  const char* name = core::flag_name(bit);
+  return name != nullptr ? name : "bit" + std::to_string(bit);
 }
 
 double report_time(std::uint32_t k, double period) {

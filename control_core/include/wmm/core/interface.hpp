@@ -86,7 +86,7 @@ struct Inputs {
   Rate omega_R{};                // reference turn rate v_R·κ
 };
 
-// Bits of Outputs::flags.
+// Bits of Outputs::flags; kFlagNames below names each.
 enum Flag : std::uint32_t {
   kFlagSaturated = 1u << 0,         // some intermediate saturated this tick (see saturations)
   kFlagSingularityGuard = 1u << 1,  // |sin θ2| below the threshold; the solve was damped
@@ -97,6 +97,33 @@ enum Flag : std::uint32_t {
   kFlagPeSkipped = 1u << 6,         // pe update skipped (reference changed, or first tick)
   kFlagConfigInvalid = 1u << 7,     // the Config failed validation: outputs are zero, no update
 };
+
+// The name of each Flag, as reports print it: kFlagNames[i] names bit i.
+struct FlagName {
+  Flag flag;
+  const char* name;
+};
+inline constexpr std::array<FlagName, 8> kFlagNames{{
+    {kFlagSaturated, "saturated"},
+    {kFlagSingularityGuard, "singularity_guard"},
+    {kFlagLinkProjected, "link_projected"},
+    {kFlagWheelProjected, "wheel_projected"},
+    {kFlagJointRateLimited, "joint_rate_limited"},
+    {kFlagWheelRateLimited, "wheel_rate_limited"},
+    {kFlagPeSkipped, "pe_skipped"},
+    {kFlagConfigInvalid, "config_invalid"},
+}};
+
+// Name of Outputs::flags bit `bit`; nullptr for a bit no Flag defines.
+constexpr const char* flag_name(unsigned bit) { return bit < kFlagNames.size() ? kFlagNames[bit].name : nullptr; }
+
+constexpr bool flag_names_follow_bits() {
+  for (unsigned i = 0; i < kFlagNames.size(); ++i) {
+    if (kFlagNames[i].flag != (1u << i)) return false;
+  }
+  return true;
+}
+static_assert(flag_names_follow_bits(), "kFlagNames[i] names bit i of Outputs::flags");
 
 struct Outputs {
   std::array<Rate, 3> theta_dot{};  // joint rate set-points θ̇_d
