@@ -20,16 +20,51 @@
 
 namespace wmm::sim {
 
-const std::array<const char*, 36>& trace_columns() {
-  static const std::array<const char*, 36> names{
-      "t",         "e1",          "e2",          "e3",          "e4",           "e5",           "e6",
-      "L1_hat",    "L2_hat",      "L3_hat",      "r_hat",       "b_hat",        "X_E",          "Y_E",
-      "Phi_E",     "X_P",         "Y_P",         "Phi_P",       "X_R",          "Y_R",          "Phi_R",
-      "theta1",    "theta2",      "theta3",      "theta1_dot_cmd", "theta2_dot_cmd", "theta3_dot_cmd",
-      "v_P_cmd",   "omega_P_cmd", "omega_rw_cmd", "omega_lw_cmd", "v_R",         "omega_R",      "flags",
-      "fw_state",  "fw_flags"};
-  return names;
-}
+namespace {
+
+using Row = const TraceRow&;
+constexpr std::array<TraceColumn, 36> kTraceColumns{{
+    {"t", [](Row r) { return r.t; }},
+    {"e1", [](Row r) { return r.e[0]; }},
+    {"e2", [](Row r) { return r.e[1]; }},
+    {"e3", [](Row r) { return r.e[2]; }},
+    {"e4", [](Row r) { return r.e[3]; }},
+    {"e5", [](Row r) { return r.e[4]; }},
+    {"e6", [](Row r) { return r.e[5]; }},
+    {"L1_hat", [](Row r) { return r.L_hat[0]; }},
+    {"L2_hat", [](Row r) { return r.L_hat[1]; }},
+    {"L3_hat", [](Row r) { return r.L_hat[2]; }},
+    {"r_hat", [](Row r) { return r.r_hat; }},
+    {"b_hat", [](Row r) { return r.b_hat; }},
+    {"X_E", [](Row r) { return r.X_E; }},
+    {"Y_E", [](Row r) { return r.Y_E; }},
+    {"Phi_E", [](Row r) { return r.Phi_E; }},
+    {"X_P", [](Row r) { return r.X_P; }},
+    {"Y_P", [](Row r) { return r.Y_P; }},
+    {"Phi_P", [](Row r) { return r.Phi_P; }},
+    {"X_R", [](Row r) { return r.X_R; }},
+    {"Y_R", [](Row r) { return r.Y_R; }},
+    {"Phi_R", [](Row r) { return r.Phi_R; }},
+    {"theta1", [](Row r) { return r.theta[0]; }},
+    {"theta2", [](Row r) { return r.theta[1]; }},
+    {"theta3", [](Row r) { return r.theta[2]; }},
+    {"theta1_dot_cmd", [](Row r) { return r.theta_dot_cmd[0]; }},
+    {"theta2_dot_cmd", [](Row r) { return r.theta_dot_cmd[1]; }},
+    {"theta3_dot_cmd", [](Row r) { return r.theta_dot_cmd[2]; }},
+    {"v_P_cmd", [](Row r) { return r.v_P_cmd; }},
+    {"omega_P_cmd", [](Row r) { return r.omega_P_cmd; }},
+    {"omega_rw_cmd", [](Row r) { return r.omega_rw_cmd; }},
+    {"omega_lw_cmd", [](Row r) { return r.omega_lw_cmd; }},
+    {"v_R", [](Row r) { return r.v_R; }},
+    {"omega_R", [](Row r) { return r.omega_R; }},
+    {"flags", [](Row r) { return static_cast<double>(r.flags); }, true},
+    {"fw_state", [](Row r) { return static_cast<double>(r.fw_state); }, true},
+    {"fw_flags", [](Row r) { return static_cast<double>(r.fw_flags); }, true},
+}};
+
+}  // namespace
+
+const std::array<TraceColumn, 36>& trace_columns() { return kTraceColumns; }
 
 std::string flag_name(unsigned bit) {
   const char* name = core::flag_name(bit);
@@ -199,27 +234,22 @@ TraceWriter::TraceWriter(const std::string& path) : impl_(std::make_shared<Impl>
   impl_->path = path;
   impl_->out.open(path, std::ios::binary | std::ios::trunc);
   if (!impl_->out) throw std::runtime_error(path + ": cannot open for writing");
-  const auto& cols = trace_columns();
-  for (std::size_t i = 0; i < cols.size(); ++i) impl_->out << (i ? "," : "") << cols[i];
+  for (const TraceColumn& c : kTraceColumns) impl_->out << (&c == kTraceColumns.data() ? "" : ",") << c.name;
   impl_->out << '\n';
 }
 
 void TraceWriter::write(const TraceRow& r) {
   Impl& w = *impl_;
-  const auto num = [&w](double v) {
-    w.number(v);
-    w.out.put(',');
-  };
-  num(r.t);
-  for (double e : r.e) num(e);
-  for (double L : r.L_hat) num(L);
-  num(r.r_hat);
-  num(r.b_hat);
-  for (double v : {r.X_E, r.Y_E, r.Phi_E, r.X_P, r.Y_P, r.Phi_P, r.X_R, r.Y_R, r.Phi_R}) num(v);
-  for (double v : r.theta) num(v);
-  for (double v : r.theta_dot_cmd) num(v);
-  for (double v : {r.v_P_cmd, r.omega_P_cmd, r.omega_rw_cmd, r.omega_lw_cmd, r.v_R, r.omega_R}) num(v);
-  w.out << r.flags << ',' << unsigned{r.fw_state} << ',' << r.fw_flags << '\n';
+  for (const TraceColumn& c : kTraceColumns) {
+    if (&c != kTraceColumns.data()) w.out.put(',');
+    const double v = c.value(r);
+    if (c.integer) {
+      w.out << static_cast<std::uint32_t>(v);
+    } else {
+      w.number(v);
+    }
+  }
+  w.out.put('\n');
 }
 
 void TraceWriter::close() {

@@ -30,8 +30,18 @@ struct TraceRow {
   std::uint32_t fw_flags = 0;   // extra: wire::kFw* bits of the tick's actuator frame
 };
 
-// Column names, control-law.md §7 order first, then the extras.
-[[nodiscard]] const std::array<const char*, 36>& trace_columns();
+// One column of the trace CSV: its header name and its value in a row (an integer column, the
+// flag and state words, is written as an unsigned integer, the others as the shortest text that
+// reads back to the same double).
+struct TraceColumn {
+  const char* name;
+  double (*value)(const TraceRow&);
+  bool integer = false;
+};
+
+// The trace's columns, control-law.md §7 order first, then the extras: TraceWriter writes the
+// header and every row from this one list.
+[[nodiscard]] const std::array<TraceColumn, 36>& trace_columns();
 
 struct ErrorStats {
   double initial = 0, max_abs = 0, final = 0;
