@@ -70,9 +70,7 @@ sim::TickOutput PilBackend::step(const sim::TickInput& in) {
   const sim::TickInput seen = as_sensed(in);
   const wire::SensorFrame frame = to_sensor_frame(in.tick, sim::quantize_inputs(seen), seen.valid);
   if (!session_.options().fault_run) return trace_.on_tick(in.tick, {}, session_.step(frame));
-  using L = Session::Link;
-  const L link = in.link == sim::TickInput::Link::drop ? L::drop : in.link == sim::TickInput::Link::corrupt ? L::corrupt : L::ok;
-  const FaultyTick got = session_.step_faulty(frame, link);
+  const FaultyTick got = session_.step_faulty(frame, in.link);
   return trace_.on_tick(in.tick, got.reports, got.frame);
 }
 

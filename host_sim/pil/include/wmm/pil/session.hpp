@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "wmm/core/controller.hpp"
+#include "wmm/sim/backend.hpp"
 #include "wmm/wire/frame.hpp"
 
 namespace wmm::pil {
@@ -88,7 +89,7 @@ class Session {
   // One tick of a fault run (Options::fault_run): the frame is sent, lost (drop) or sent with a
   // flipped bit (corrupt); any state is accepted. A corrupted frame is answered by an
   // ErrorReport only, a lost one by nothing.
-  enum class Link { ok, corrupt, drop };
+  using Link = sim::TickInput::Link;
   FaultyTick step_faulty(const wire::SensorFrame& in, Link link);
 
   [[nodiscard]] const Stats& stats() const { return stats_; }
