@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 
 namespace wmm::sim {
 namespace {
@@ -95,14 +96,45 @@ SeamError SeamSensor::measure(const SeamError& truth) {
   return held_;
 }
 
-double slip_scale(const Models::Slip& s, bool right, double t) {
-  if (t < s.start || t >= s.end) return 1.0;
-  return right ? s.right : s.left;
+std::vector<Fault> slip_faults(const Models::Slip& s) {
+  std::vector<Fault> faults;
+  for (const auto& [wheel, scale] : {std::pair{0, s.right}, std::pair{1, s.left}}) {
+    if (scale == 1.0) continue;
+    Fault f;
+    f.kind = Fault::Kind::wheel_slip;
+    f.start = s.start;
+    f.end = s.end;
+    f.wheel = wheel;
+    f.value = scale;
+    faults.push_back(f);
+  }
+  return faults;
 }
+
+double slip_scale(const std::vector<Fault>& faults, std::size_t wheel, double t) {
+  double scale = 1.0;
+  for (const Fault& f : faults) {
+    if (f.kind == Fault::Kind::wheel_slip && f.on_wheel(wheel) && f.active(t)) scale *= f.value;
+  }
+  return scale;
+}
+
+double slip_scale(const Models::Slip& s, bool right, double t) { return slip_scale(slip_faults(s), right ? 0 : 1, t); }
+
+namespace {
+
+// The scenario's faults, after the wheel_slip faults its models.slip amounts to.
+std::vector<Fault> plant_faults(const Scenario& sc) {
+  std::vector<Fault> faults = slip_faults(sc.models.slip);
+  faults.insert(faults.end(), sc.faults.begin(), sc.faults.end());
+  return faults;
+}
+
+}  // namespace
 
 PlantModels::PlantModels(const Scenario& sc, const PlantState& initial, int substeps)
     : m_(sc.models),
-      faults_(sc.faults),
+      faults_(plant_faults(sc)),
       steps_per_tick_(sc.models.wheels_on() ? static_cast<int>(std::llround(sc.period / sc.models.wheels.inner_period))
                                             : substeps),
       servos_{Servo(sc.models.servos, 0, initial.theta[0]), Servo(sc.models.servos, 1, initial.theta[1]),
@@ -126,10 +158,10 @@ void PlantModels::advance(Plant& plant, const ActuatorCommand& cmd, double t, do
   const bool servos = m_.servos_on();
   for (int i = 0; i < steps_per_tick_; ++i) {
     const double ti = t + i * h;
-    // Faults: per wheel an encoder offset (a glitch stays in the count), stuck, slip scale.
+    // Faults: per wheel a slip scale, an encoder offset (a glitch stays in the count), stuck.
     std::array<std::int32_t, 2> offset{};
     std::array<bool, 2> stuck{};
-    std::array<double, 2> scale{slip_scale(m_.slip, true, ti), slip_scale(m_.slip, false, ti)};
+    const std::array<double, 2> scale{slip_scale(faults_, 0, ti), slip_scale(faults_, 1, ti)};
     std::array<bool, 3> joint_stuck{};
     std::array<double, 3> joint_rate_max{};
     joint_rate_max.fill(std::numeric_limits<double>::infinity());
@@ -138,7 +170,6 @@ void PlantModels::advance(Plant& plant, const ActuatorCommand& cmd, double t, do
         if (!f.on_wheel(w)) continue;
         if (f.kind == K::encoder_glitch && ti >= f.start) offset[w] += static_cast<std::int32_t>(f.value);
         if (f.kind == K::encoder_stuck && f.active(ti)) stuck[w] = true;
-        if (f.kind == K::wheel_slip && f.active(ti)) scale[w] *= f.value;
       }
       if (f.kind == K::servo_stuck && f.active(ti)) joint_stuck[f.joint] = true;
       if (f.kind == K::servo_rate_limit && f.active(ti)) joint_rate_max[f.joint] = std::min(joint_rate_max[f.joint], f.value);

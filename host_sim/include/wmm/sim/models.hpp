@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <deque>
 #include <random>
+#include <vector>
 
 #include "wmm/fw/wheel_pi.hpp"
 #include "wmm/sim/kinematics.hpp"
@@ -103,6 +104,13 @@ class SeamSensor {
   std::uint32_t dropped_ = 0;
 };
 
+// models.slip as the wheel_slip faults it amounts to (one per wheel whose scale is not 1):
+// PlantModels applies both kinds of slip as these faults.
+[[nodiscard]] std::vector<Fault> slip_faults(const Models::Slip& s);
+// Ground-speed scale of wheel 0 (right) or 1 (left) at t: the product of the scales of the
+// wheel_slip faults active on it (1 without any).
+[[nodiscard]] double slip_scale(const std::vector<Fault>& faults, std::size_t wheel, double t);
+// The scale models.slip alone gives the right or left wheel at t.
 [[nodiscard]] double slip_scale(const Models::Slip& s, bool right, double t);
 
 // All models of a scenario around one Plant: measurement at t_k, actuation over [t_k, t_k+T).
@@ -122,7 +130,7 @@ class PlantModels {
 
  private:
   const Models& m_;
-  const std::vector<Fault>& faults_;
+  std::vector<Fault> faults_;  // the scenario's, after models.slip's (slip_faults)
   int steps_per_tick_;
   std::array<Servo, 3> servos_;
   WheelDrive right_, left_;
