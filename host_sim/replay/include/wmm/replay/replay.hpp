@@ -47,7 +47,9 @@ struct ReplayResult {
 
 ReplayResult run_replay(const LogContents& log, const ReplayOptions& opt);
 
-// "missing seq 12..14 (3 frames), ticks 11..13, at byte offset 1234".
+// "missing seq 12..14 (3 frames lost), ticks 11..13, before byte offset 1234"; a gap in the ticks
+// without a lost frame (the firmware did not run them): "no record for ticks 300..301 (no frame
+// lost: the firmware did not run them), before byte offset 1234".
 std::string describe(const LogGap& g);
 // Names of the fields set in mask, comma separated.
 std::string field_list(std::uint32_t mask);
