@@ -79,8 +79,8 @@ fx::Wide<30> shifted(fx::Wide<56> w, int shift, Saturation& sat) {
 
 // 1/x at Q30 for a mantissa x in [1, 2) (Q30), and 1/x at Q27 for x in (1/16, 16) (Q27), from
 // the reciprocal kernel alone (2^64/m, never above, at most 2 below): within 0.5 lsb plus at
-// most 2^-1 lsb, i.e. one lsb, where fx::reciprocal is correctly rounded but costs twice the
-// instructions. x outside its range saturates (counted), as fx::reciprocal would.
+// most 2^-1 lsb, i.e. one lsb, where fx::reciprocal is correctly rounded. x outside its range
+// saturates (counted), as fx::reciprocal would.
 Mantissa inverse_mantissa(Mantissa x) {
   const std::uint64_t y = fx::detail::reciprocal_q64(static_cast<std::uint32_t>(x.raw()) << 1);  // 2^63/x
   return Mantissa::from_raw(static_cast<std::int32_t>((y + 4u) >> 3));  // 2^60/x in (2^29, 2^30]
@@ -108,9 +108,8 @@ P inverse_q27(P x, Saturation& sat) {
   return P::from_raw(static_cast<std::int32_t>(q));
 }
 
-// raw(a)·raw(b) as one SMULL/SMLAL: fx's operator* hides its operands from GCC (against a full int64
-// multiply of a value just narrowed), at a register copy per reused operand; none is needed here
-// (checked on the M4 code: every product below is a 32×32 multiply).
+// raw(a)·raw(b), the exact int64 product of the raw words (fx's operator* without its
+// code-generation aid, docs/benchmarks.md).
 template <class A, class B>
 std::int64_t raw_product(A a, B b) {
   return std::int64_t{a.raw()} * b.raw();
@@ -225,7 +224,7 @@ WMM_TICK_INLINE Regressor regressor_of(const Inputs& in, const Configuration& co
     // stays below 2^61 − 2^29: no overflow, and its rounding to Q29 fits the int32 (no range check).
     const auto p = [](Length a, Trig b) { return raw_product(a, b); };
     using Q59 = fx::Wide<59>;
-    // e·2^26 as one multiply-accumulate rather than a 64-bit shift (the asm hides the constant from GCC).
+    // e·2^26 as a product with 2^26 (the empty asm is a code-generation aid, docs/benchmarks.md).
     std::int32_t q26 = std::int32_t{1} << 26;
     __asm__("" : "+r"(q26));
     const Trig ms = Trig::from_raw(-s.raw()), mc = Trig::from_raw(-c.raw());  // |s|, |c| ≤ 2^30 + 16

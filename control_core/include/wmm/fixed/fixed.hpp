@@ -155,10 +155,8 @@ template <int F, class U>
 constexpr Wide<F> operator-(Wide<F> a, Fixed<F, U> b) {
   return a - b.wide();
 }
-// The product of two int32 always fits an int64, so this is exact.
-// The empty asm (no instruction) only hides where x and y came from: for an operand just made by
-// narrow() from an int64, GCC would otherwise multiply the whole int64 (three multiplies on a
-// 32-bit core) instead of one 32×32→64 SMULL. Same value either way.
+// The product of two int32 always fits an int64, so this is exact. The empty asm (no
+// instruction, same value) is a code-generation aid (docs/benchmarks.md).
 template <int Fa, class Ua, int Fb, class Ub>
 constexpr Wide<Fa + Fb> operator*(Fixed<Fa, Ua> a, Fixed<Fb, Ub> b) {
   std::int32_t x = a.raw(), y = b.raw();

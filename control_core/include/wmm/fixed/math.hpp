@@ -2,8 +2,8 @@
 // Elementary functions on Fixed: integer-only (tables + short polynomials, Newton-Raphson),
 // deterministic, bit-identical on x86-64 and Cortex-M. No 64-bit division anywhere.
 // Accuracy figures below are the worst errors measured by tests/fixed against <cmath> double
-// on the exact value of the quantised input; instruction counts are from the TIM2 benchmark
-// under QEMU (tests/target/fixed_bench.cpp). docs/numerics.md has the method and commands.
+// on the exact value of the quantised input. docs/numerics.md has the method, the commands and
+// the instructions per call.
 #include <cstdint>
 
 #include "wmm/fixed/fixed.hpp"
@@ -77,10 +77,7 @@ inline SinCos sincos_knot(std::uint32_t k, std::uint32_t r_bits) {
   const std::int32_t w = mul_hi(v, kSixthTurnQ50);            // (2π)²ρ²/6, Q32
   const std::int32_t u = rho - mul_hi(rho, w);               // Q39
   const SinCosKnot* n = &kSinCosKnots[k & 511u];
-  // The empty asms (no instruction) hide the pointer's origin and the results' (high words of
-  // an int64): GCC would otherwise load the knot with a base + index load and single words,
-  // hoist the cos loads above the sin sum (spilling registers in a busy caller), and widen a
-  // caller's int64 product of the results to three MULs instead of one SMULL.
+  // The empty asms (no instruction, same values) are code-generation aids (docs/benchmarks.md).
   __asm__("" : "+r"(n));
   const std::int64_t s =
       n->sin + std::int64_t{n->cos_u} * std::int64_t{u} + std::int64_t{n->msin_v} * std::int64_t{v};
@@ -221,7 +218,6 @@ SinCos sincos_of_raw(std::int32_t raw) {
 // the angle addition in 32-bit products, Q30 results, inline (no call).
 // Measured worst error (tests/fixed, 2.5e6 points for Q28 incl. every knot ±1 lsb and the
 // half-way points): 5.75e-10 absolute for F = 16..32, 8.56e-10 for F = 0 (±2^31 rad).
-// M3/M4: 29 instructions per call (fixed bench), 25-28 inlined in the control tick.
 template <int F>
 [[nodiscard]] SinCos sincos(Fixed<F, unit::Radian> angle) {
   static_assert(F >= 0 && F <= 32, "sincos supports 0..32 fraction bits");
@@ -248,7 +244,6 @@ template <int F>
 // Angle of (x, y) in (−π, π] (raw in (−round(π·2^28), round(π·2^28)]); atan2(0, 0) = 0.
 // First octant by the reciprocal kernel, then a 257-knot atan table with a cubic Taylor step.
 // Measured worst error: 2.62e-9 rad (of which 1.86e-9 is the Q28 output rounding), 3e6 points.
-// M3/M4: 98..107 instructions per call.
 template <int F, class U>
 [[nodiscard]] Fixed<28, unit::Radian> atan2(Fixed<F, U> y, Fixed<F, U> x) {
   return Fixed<28, unit::Radian>::from_raw(detail::atan2_q28(y.raw(), x.raw()));
@@ -258,7 +253,6 @@ template <int F, class U>
 // 0.5 lsb, 5.0e-9 relative (results >= 1e8 lsb); a result above the format saturates (noted).
 // Negative input gives 0 and is noted. The unit stays U: the caller retags it (e.g. m² → m).
 // Table seed + Newton steps for 1/sqrt, one Newton step on the root, exact integer settle.
-// M3/M4: 105 instructions median (16 for 0, 119 max).
 template <int F, class U>
 [[nodiscard]] Fixed<F, U> sqrt(Fixed<F, U> x, Saturation& sat) {
   static_assert(F >= 0 && F <= 33, "sqrt supports 0..33 fraction bits");
@@ -278,7 +272,6 @@ template <int F, class U>
 // error 0.5 lsb, 5.0e-9 relative (results >= 1e8 lsb). Zero (→ max) or a result out of R's
 // range saturates and is noted. Normalised 256-entry seed + two Newton-Raphson steps in
 // 32x32→64 multiplies, then an exact remainder correction; no division instruction or call.
-// M3/M4: 90..92 instructions per call (about 21 when it saturates early).
 template <class R, int F, class U>
 [[nodiscard]] R reciprocal(Fixed<F, U> x, Saturation& sat) {
   constexpr int k = F + R::kFrac;
@@ -318,9 +311,9 @@ template <class R, int Fn, int Fd>
 }
 
 // Angle wrapped to (−π, π] (raw in (−round(π·2^F), round(π·2^F)]), 0 <= F <= 29. Values
-// already in that range come back unchanged (12 instructions); others are reduced by an exact
-// multiple of 2π (π to 2^-59) and rounded: measured worst error 1.86e-9 (0.5 lsb of Q28)
-// below 2^22 rad, 4.2e-9 for any int64 raw. M3/M4: 113..117 instructions when reducing.
+// already in that range come back unchanged; others are reduced by an exact multiple of 2π
+// (π to 2^-59) and rounded: measured worst error 1.86e-9 (0.5 lsb of Q28) below 2^22 rad,
+// 4.2e-9 for any int64 raw.
 template <int F>
 [[nodiscard]] Fixed<F, unit::Radian> wrap_angle(Wide<F> a) {
   static_assert(F >= 0 && F <= 29, "wrap_angle needs π·2^F to fit an int32");
