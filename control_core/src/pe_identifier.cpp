@@ -217,7 +217,7 @@ WMM_TICK_INLINE Regressor regressor_of(const Inputs& in, const Configuration& co
     // stays below 2^61 − 2^29: no overflow, and its rounding to Q29 fits the int32 (no range check).
     const auto p = [](Length a, Trig b) { return mul_q31_full(a, b); };
     using Q59 = fx::Wide<59>;
-    // e·2^26 as one multiply-accumulate rather than a 64-bit shift (the asm hides the constant from GCC).
+    // e·2^26 as a product with 2^26 (the empty asm is a code-generation aid, docs/benchmarks.md).
     std::int32_t q26 = std::int32_t{1} << 26;
     __asm__("" : "+r"(q26));
     const Trig ms = Trig::from_raw(-s.raw()), mc = Trig::from_raw(-c.raw());  // |s|, |c| ≤ 2^30 + 16

@@ -160,10 +160,8 @@ namespace detail {
 constexpr std::int64_t mul_q31_full(std::int32_t a, std::int32_t b) { return std::int64_t{a} * std::int64_t{b}; }
 }  // namespace detail
 
-// a·b in Wide<Fa + Fb>: exact for any operands (the full product of the raws, mul_q31_full).
-// The empty asm (no instruction) only hides where x and y came from: for an operand just made by
-// narrow() from an int64, GCC would otherwise multiply the whole int64 (three multiplies on a
-// 32-bit core) instead of one 32×32→64 SMULL. Same value either way.
+// a·b in Wide<Fa + Fb>: exact for any operands (the full product of the raws, mul_q31_full). The
+// empty asm (no instruction, same value) is a code-generation aid (docs/benchmarks.md).
 template <int Fa, class Ua, int Fb, class Ub>
 constexpr Wide<Fa + Fb> operator*(Fixed<Fa, Ua> a, Fixed<Fb, Ub> b) {
   std::int32_t x = a.raw(), y = b.raw();

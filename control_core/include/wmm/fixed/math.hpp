@@ -2,8 +2,8 @@
 // Elementary functions on Fixed: integer-only (tables + short polynomials, Newton-Raphson),
 // deterministic, bit-identical on x86-64 and Cortex-M. No 64-bit division anywhere.
 // Accuracy figures below are the worst errors measured by tests/fixed against <cmath> double
-// on the exact value of the quantised input. docs/numerics.md has the method and commands, and the
-// instruction counts of the TIM2 benchmark under QEMU (tests/target/fixed_bench.cpp).
+// on the exact value of the quantised input. docs/numerics.md has the method, the commands and
+// the instructions per call.
 #include <cstdint>
 
 #include "wmm/fixed/fixed.hpp"
@@ -79,10 +79,7 @@ inline SinCos sincos_knot(std::uint32_t k, std::uint32_t r_bits) {
   const std::int32_t w = mul_q31_high(v, kSixthTurnQ50);            // (2π)²ρ²/6, Q32
   const std::int32_t u = rho - mul_q31_high(rho, w);               // Q39
   const SinCosKnot* n = &kSinCosKnots[k & 511u];
-  // The empty asms (no instruction) hide the pointer's origin and the results' (high words of
-  // an int64): GCC would otherwise load the knot with a base + index load and single words,
-  // hoist the cos loads above the sin sum (spilling registers in a busy caller), and widen a
-  // caller's int64 product of the results to three MULs instead of one SMULL.
+  // The empty asms (no instruction, same values) are code-generation aids (docs/benchmarks.md).
   __asm__("" : "+r"(n));
   const std::int64_t s =
       n->sin + std::int64_t{n->cos_u} * std::int64_t{u} + std::int64_t{n->msin_v} * std::int64_t{v};
@@ -318,9 +315,9 @@ template <class R, int Fn, int Fd>
 }
 
 // Angle wrapped to (−π, π] (raw in (−round(π·2^F), round(π·2^F)]), 0 <= F <= 29. Values
-// already in that range come back unchanged; others are reduced by an exact
-// multiple of 2π (π to 2^-59) and rounded: measured worst error 1.86e-9 (0.5 lsb of Q28)
-// below 2^22 rad, 4.2e-9 for any int64 raw.
+// already in that range come back unchanged; others are reduced by an exact multiple of 2π
+// (π to 2^-59) and rounded: measured worst error 1.86e-9 (0.5 lsb of Q28) below 2^22 rad,
+// 4.2e-9 for any int64 raw.
 template <int F>
 [[nodiscard]] Fixed<F, unit::Radian> wrap_angle(Wide<F> a) {
   static_assert(F >= 0 && F <= 29, "wrap_angle needs π·2^F to fit an int32");
