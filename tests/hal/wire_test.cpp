@@ -90,11 +90,7 @@ core::Config sample_config() {
 }
 
 bool same_config(const core::Config& a, const core::Config& b) {
-  Bytes pa(w::kCoreConfigSize), pb(w::kCoreConfigSize);
-  w::ByteWriter wa(pa.data(), pa.size()), wb(pb.data(), pb.size());
-  w::pack(wa, a);
-  w::pack(wb, b);
-  return pa == pb && a.wheel_law == b.wheel_law && a.period == b.period &&
+  return w::config_words(a) == w::config_words(b) && a.wheel_law == b.wheel_law && a.period == b.period &&
          a.robustness.singularity_guard == b.robustness.singularity_guard &&
          a.initial.links == b.initial.links && a.gamma_p == b.gamma_p;
 }

@@ -28,12 +28,8 @@ const std::string kRobots = std::string(WMM_SCENARIO_DIR) + "/../robots";
 const std::string kPaperRobot = kRobots + "/paper.json";
 const std::string kInline = std::string(WMM_SIM_TEST_DATA) + "/paper-straight-pe-inline.json";
 
-std::array<std::uint8_t, wire::kCoreConfigSize> words(const core::Config& c) {
-  std::array<std::uint8_t, wire::kCoreConfigSize> out{};
-  wire::ByteWriter w(out.data(), out.size());
-  wire::pack(w, c);
-  return out;
-}
+// The words the board receives.
+std::array<std::uint8_t, wire::kCoreConfigSize> words(const core::Config& c) { return wire::config_words(c); }
 
 TEST(Robot, PaperFileIsTheBoardsBuiltInConfig) {
   const Robot r = load_robot(kPaperRobot);

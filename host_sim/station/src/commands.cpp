@@ -44,13 +44,6 @@ std::string build_of(const std::array<char, 24>& id) {
   return s.substr(0, s.find('\0'));
 }
 
-std::array<std::uint8_t, wire::kCoreConfigSize> words(const core::Config& c) {
-  std::array<std::uint8_t, wire::kCoreConfigSize> out{};
-  wire::ByteWriter w(out.data(), out.size());
-  wire::pack(w, c);
-  return out;
-}
-
 std::string fixed(double v, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
@@ -209,7 +202,7 @@ void upload(Session& s, const Upload& u, const std::string& log_path = "", bool 
   }
   s.link.send_resync();
   s.link.send(u.config);
-  const auto want = words(u.config.core);
+  const auto want = wire::config_words(u.config.core);
   const auto deadline = after(s.opt.timeout_s);
   for (;;) {
     std::optional<Frame> f = s.next(deadline);
@@ -220,7 +213,7 @@ void upload(Session& s, const Upload& u, const std::string& log_path = "", bool 
     }
     if (f->view.type == wire::MsgType::log_header) {
       wire::LogHeader h;
-      if (wire::decode_payload(f->view, h) && words(h.config) == want) {
+      if (wire::decode_payload(f->view, h) && wire::config_words(h.config) == want) {
         if (!log_path.empty()) {
           s.log = std::make_unique<LogFile>(log_path, append);
           s.log->write(f->bytes);  // the segment starts with the header of this config

@@ -56,11 +56,8 @@ struct LogRecord {
 };
 
 inline bool operator==(const LogHeader& a, const LogHeader& b) {
-  std::array<std::uint8_t, kConfigSize> pa{}, pb{};
-  ByteWriter wa(pa.data(), pa.size()), wb(pb.data(), pb.size());
-  pack(wa, a.config);
-  pack(wb, b.config);
-  return a.format_version == b.format_version && a.build_id == b.build_id && a.source == b.source && pa == pb;
+  return a.format_version == b.format_version && a.build_id == b.build_id && a.source == b.source &&
+         config_words(a.config) == config_words(b.config);
 }
 
 constexpr void pack(ByteWriter& w, const LogHeader& m) {

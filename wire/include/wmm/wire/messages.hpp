@@ -350,6 +350,14 @@ constexpr bool unpack_fields(ByteReader& r, core::Config& c) {
   b.limit_wheel_rates = (sw & 8u) != 0u;
   return true;
 }
+// A Config's raw words as the wire packs them: two configs the core runs alike compare equal.
+constexpr std::array<std::uint8_t, kCoreConfigSize> config_words(const core::Config& c) {
+  std::array<std::uint8_t, kCoreConfigSize> out{};
+  ByteWriter w(out.data(), out.size());
+  pack(w, c);
+  return out;
+}
+
 // The Config frame: the core's configuration and the board's limits.
 struct BoardConfig {
   core::Config core{};

@@ -25,14 +25,13 @@ class HostLink {
       const wire::DecodeErrors& errs = decoder_.errors();
       if (errs.version != reported_version_) {  // a host of another version: say which, not "corrupted"
         reported_version_ = errs.version;
-        ++reported_errors_;
         report(wire::ErrorCode::wire_version, rx_seq_.expected(), rx_seq_.expected(),
                (std::uint32_t{wire::kWireVersion} << 8u) | errs.last_version);
       }
-      const std::uint32_t total = errs.total();
-      if (total != reported_errors_) {  // detail: errors since the last corrupted report
-        const std::uint32_t since = total - reported_errors_;
-        reported_errors_ = total;
+      const std::uint32_t damaged = errs.total() - errs.version;
+      if (damaged != reported_errors_) {  // detail: errors since the last corrupted report
+        const std::uint32_t since = damaged - reported_errors_;
+        reported_errors_ = damaged;
         report(wire::ErrorCode::corrupted, rx_seq_.expected(), rx_seq_.expected(), since);
       }
       if (done) {
