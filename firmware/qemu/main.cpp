@@ -20,8 +20,9 @@ namespace st = hal::stm32;
 
 template <class Serial>
 [[noreturn]] void serve(Serial& serial, st::TimerCycleCounter<>& cycles) {
-  static fw::LockstepNode<Serial, st::TimerCycleCounter<>, std::uint32_t (*)()> node(serial, cycles,
-                                                                                      &wmm_rt_stack_used);
+  using Roles = fw::QemuRoles<Serial, std::uint32_t (*)()>;
+  static fw::LockstepNode<Serial, st::TimerCycleCounter<>, Roles> node(serial, cycles, fw::LockstepOptions{}, serial,
+                                                                        &wmm_rt_stack_used);
   node.hello();
   for (;;) node.poll();
 }

@@ -60,4 +60,4 @@ template class hal::LinkSeamSensor<st::Usart<>>;
 template class hal::HostLink<st::Usart<>>;
 template class fw::ClosedLoopWheels<st::QuadratureEncoders<>, st::HBridgePwm<>>;
 template class fw::ControlApp<hal::FrameHal>;
-template class fw::LockstepNode<st::Usart<>, st::TimerCycleCounter<>, std::uint32_t (*)()>;
+template class fw::LockstepNode<st::Usart<>, st::TimerCycleCounter<>, fw::QemuRoles<st::Usart<>, std::uint32_t (*)()>>;

@@ -16,7 +16,7 @@
 #include "wmm/fw/lockstep_node.hpp"
 #include "wmm/fw/main_loop.hpp"
 #include "wmm/fw/schedule.hpp"
-#include "wmm/pil/sitl_node.hpp"
+#include "wmm/pil/sitl_roles.hpp"
 
 namespace core = wmm::core;
 namespace fw = wmm::fw;
@@ -216,13 +216,15 @@ TEST(MainLoop, BoardLockstepAndSitlRunTheSameTicks) {
   // The lockstep node: readings in sensor frames.
   FakeSerial node_serial;
   FakeCycles node_cycles;
-  fw::LockstepNode<FakeSerial, FakeCycles, NoStack> node(node_serial, node_cycles, NoStack{});
+  fw::LockstepNode<FakeSerial, FakeCycles, fw::QemuRoles<FakeSerial, NoStack>> node(node_serial, node_cycles,
+                                                                                    fw::LockstepOptions{}, node_serial, NoStack{});
   w::FrameDecoder node_dec;
 
   // SITL: the lockstep pacing, and roles that hand the commands to the plant.
   FakeSerial sitl_serial;
   FakeCycles sitl_cycles;
-  wmm::pil::SitlNode<FakeSerial, FakeCycles> sitl(sitl_serial, sitl_cycles, fw::LockstepOptions{});
+  wmm::pil::PlantCommands plant;
+  fw::LockstepNode<FakeSerial, FakeCycles, wmm::pil::SitlHal> sitl(sitl_serial, sitl_cycles, fw::LockstepOptions{}, plant);
   w::FrameDecoder sitl_dec;
 
   std::uint16_t board_seq = 0, node_seq = 0;
@@ -237,7 +239,7 @@ TEST(MainLoop, BoardLockstepAndSitlRunTheSameTicks) {
   };
   auto run_node = [&] {
     while (!node_serial.rx.empty()) node.poll();
-    while (!sitl_serial.rx.empty()) sitl.loop.run_once();
+    while (!sitl_serial.rx.empty()) sitl.poll();
   };
 
   to_board(config());
@@ -281,7 +283,6 @@ TEST(MainLoop, BoardLockstepAndSitlRunTheSameTicks) {
     EXPECT_EQ(board.torch.on, (board_loop.app().frame().fw_flags & w::kFwTorchOn) != 0u) << "step " << k;
     EXPECT_EQ(board.wheels.braked, (board_loop.app().frame().fw_flags & w::kFwWheelsBraked) != 0u) << "step " << k;
     // SITL's plant receives the board's commands.
-    const wmm::pil::PlantCommands& plant = sitl.commands;
     EXPECT_EQ(plant.torch, board.torch.on) << "step " << k;
     EXPECT_EQ(plant.braked, board.wheels.braked) << "step " << k;
     EXPECT_EQ(plant.wheel_speeds, board.wheels.speeds) << "step " << k;

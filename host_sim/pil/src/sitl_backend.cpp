@@ -6,10 +6,11 @@
 #include <stdexcept>
 #include <utility>
 
+#include "wmm/fw/lockstep_node.hpp"
 #include "wmm/pil/backend.hpp"
 #include "wmm/pil/fault_events.hpp"
 #include "wmm/pil/session.hpp"
-#include "wmm/pil/sitl_node.hpp"
+#include "wmm/pil/sitl_roles.hpp"
 #include "wmm/sim/core_config.hpp"
 #include "wmm/sim/quantize.hpp"
 
@@ -71,8 +72,8 @@ void drive_with(sim::TickOutput& out, const PlantCommands& c) {
 struct SitlBackend::Impl {
   MemorySerial serial;
   SimCycles cycles;
-  SitlNode<MemorySerial, SimCycles> firmware{serial, cycles, node_options()};
-  fw::MainLoop<SitlHal, MemorySerial, SimCycles, fw::LockstepPacing>& node = firmware.loop;
+  PlantCommands commands;
+  fw::LockstepNode<MemorySerial, SimCycles, SitlHal> node{serial, cycles, node_options(), commands};
   wire::FrameDecoder decoder;
   std::uint16_t seq = 0;
   double period = 0;
@@ -91,7 +92,7 @@ struct SitlBackend::Impl {
   std::pair<std::vector<wire::ErrorReport>, std::optional<wire::ActuatorFrame>> exchange(
       const std::vector<std::uint8_t>& bytes) {
     serial.rx.insert(serial.rx.end(), bytes.begin(), bytes.end());
-    while (!serial.rx.empty()) node.run_once();
+    while (!serial.rx.empty()) node.poll();
     std::vector<wire::ErrorReport> reports;
     std::optional<wire::ActuatorFrame> answer;
     for (const std::uint8_t b : serial.tx) {
@@ -133,7 +134,7 @@ sim::TickOutput SitlBackend::step(const sim::TickInput& in) {
   sim::TickOutput out = m.trace.on_tick(in.tick, reports, frame);
   if (frame) {
     const sim::TickOutput framed = out;
-    drive_with(out, m.firmware.commands);
+    drive_with(out, m.commands);
     if (out.theta_dot != framed.theta_dot || out.omega_rw != framed.omega_rw || out.omega_lw != framed.omega_lw) {
       throw std::logic_error("sitl: the actuator commands differ from the actuator frame at tick " +
                              std::to_string(in.tick));

@@ -6,6 +6,7 @@
 // (host_sim/pil/src/sitl_backend.cpp).
 #include <cstdint>
 #include <optional>
+#include <utility>
 
 #include "wmm/fw/link_watch.hpp"
 #include "wmm/fw/main_loop.hpp"
@@ -64,42 +65,46 @@ class LockstepPacing {
   bool timed_out_ = false;
 };
 
-// Cycles: a hal::CycleCounter (now()). StackUsed: std::uint32_t() giving the stack watermark.
-template <hal::SerialLink Serial, class Cycles, class StackUsed>
+// wmm_qemu's roles: the frame's (hal::FrameHal), and what the Status frame reports of the image.
+// StackUsed: std::uint32_t() giving the stack watermark.
+template <hal::SerialLink Serial, class StackUsed>
+struct QemuRoles : hal::FrameHal {
+  QemuRoles(const wire::SensorFrame& f, Serial& s, StackUsed used) : hal::FrameHal(f), serial(&s), stack(used) {}
+  Serial* serial;
+  StackUsed stack;
+  [[nodiscard]] std::uint32_t stack_used() const { return stack(); }
+  [[nodiscard]] std::uint32_t uart_overruns() const {
+    if constexpr (requires { serial->overruns(); }) {
+      return serial->overruns();
+    } else {
+      return 0;
+    }
+  }
+};
+
+// The link, the roles (built on the link's sensor frame and role_args) and lockstep pacing, for
+// one fw::MainLoop: wmm_qemu with QemuRoles, SITL with its own (wmm/pil/sitl_roles.hpp).
+template <hal::SerialLink Serial, hal::CycleCounter Cycles, TickRoles Roles>
 class LockstepNode {
  public:
-  LockstepNode(Serial& serial, Cycles& cycles, StackUsed stack_used, const LockstepOptions& o = {})
-      : link_(serial), hal_(link_.sensor(), serial, stack_used), pacing_(o),
-        loop_(hal_, link_, cycles, pacing_, LoopOptions{o.counter_hz, o.status_every, false, wire::LogSource::qemu}) {}
+  template <class... RoleArgs>
+  LockstepNode(Serial& serial, Cycles& cycles, const LockstepOptions& o, RoleArgs&&... role_args)
+      : link_(serial), roles_(link_.sensor(), std::forward<RoleArgs>(role_args)...), pacing_(o),
+        loop_(roles_, link_, cycles, pacing_, LoopOptions{o.counter_hz, o.status_every, false, wire::LogSource::qemu}) {}
 
   // The receiver is on: the host may talk now.
   void hello() { loop_.hello(); }
   // Handles what the link holds (at most one frame), then the link timeout.
   void poll() { loop_.run_once(); }
 
-  [[nodiscard]] const auto& app() const { return loop_.app(); }
+  [[nodiscard]] const ControlApp<Roles>& app() const { return loop_.app(); }
   [[nodiscard]] const TickMonitor& monitor() const { return loop_.monitor(); }
 
  private:
-  // The frame's roles, and what the Status frame reports of the image.
-  struct Hal : hal::FrameHal {
-    Hal(const wire::SensorFrame& f, Serial& s, StackUsed used) : hal::FrameHal(f), serial(&s), stack(used) {}
-    Serial* serial;
-    StackUsed stack;
-    [[nodiscard]] std::uint32_t stack_used() const { return stack(); }
-    [[nodiscard]] std::uint32_t uart_overruns() const {
-      if constexpr (requires { serial->overruns(); }) {
-        return serial->overruns();
-      } else {
-        return 0;
-      }
-    }
-  };
-
   hal::HostLink<Serial> link_;
-  Hal hal_;
+  Roles roles_;
   LockstepPacing pacing_;
-  MainLoop<Hal, Serial, Cycles, LockstepPacing> loop_;
+  MainLoop<Roles, Serial, Cycles, LockstepPacing> loop_;
 };
 
 }  // namespace wmm::fw

@@ -1,6 +1,7 @@
 #pragma once
 // Software in the loop with the firmware: wmm_qemu's lockstep node (fw::LockstepNode, the same
-// supervisor, control app, tick monitor, link checks and event reports) compiled for the host,
+// main loop, supervisor, control app, tick monitor, link checks and event reports) compiled for
+// the host with SITL's roles (the plant receives the actuator commands, wmm/pil/sitl_roles.hpp),
 // behind an in-memory serial link that carries the real wire frames. What PIL runs under QEMU,
 // in-process and at host speed, so that faults (docs/faults.md) can be injected anywhere: sensor
 // validity, the reference, a tick's duration, a corrupted or lost frame.

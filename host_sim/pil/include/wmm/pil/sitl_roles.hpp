@@ -1,13 +1,10 @@
 #pragma once
-// The firmware as SITL runs it (host_sim/pil/src/sitl_backend.cpp): fw::MainLoop with lockstep
-// pacing and SITL's role backends. The sensors come in the lockstep sensor frame, as in
-// wmm_qemu; the servo, wheel and torch commands the firmware gives are recorded for the host
-// plant's actuator models.
+// SITL's role backends for fw::LockstepNode (host_sim/pil/src/sitl_backend.cpp): the sensors come
+// in the lockstep sensor frame, as in wmm_qemu; the servo, wheel and torch commands the firmware
+// gives are recorded for the host plant's actuator models.
 #include <array>
 
 #include "wmm/core/types.hpp"
-#include "wmm/fw/lockstep_node.hpp"
-#include "wmm/fw/main_loop.hpp"
 #include "wmm/hal/link/host_link.hpp"
 #include "wmm/hal/roles.hpp"
 
@@ -51,19 +48,5 @@ struct SitlHal {
   SitlHal(const wire::SensorFrame& f, PlantCommands& c) : seam{&f}, joints{{&f}, &c}, wheels{{&f}, &c}, torch{&c} {}
 };
 static_assert(hal::JointServos<SitlJoints> && hal::WheelDrive<SitlWheels> && hal::TorchOutput<SitlTorch>);
-
-// The loop and what it runs on; Serial and Cycles are the host's (an in-memory link, a
-// simulated cycle counter).
-template <hal::SerialLink Serial, hal::CycleCounter Cycles>
-struct SitlNode {
-  SitlNode(Serial& serial, Cycles& cycles, const fw::LockstepOptions& o)
-      : link(serial), roles(link.sensor(), commands), pacing(o),
-        loop(roles, link, cycles, pacing, fw::LoopOptions{o.counter_hz, o.status_every, false, wire::LogSource::host_sim}) {}
-  PlantCommands commands;
-  hal::HostLink<Serial> link;
-  SitlHal roles;
-  fw::LockstepPacing pacing;
-  fw::MainLoop<SitlHal, Serial, Cycles, fw::LockstepPacing> loop;
-};
 
 }  // namespace wmm::pil
